@@ -37,7 +37,7 @@ std::vector<std::string> ais_sentences(std::string_view payload, int fill_bits, 
   out.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const std::string_view part = payload.substr(i * kMaxAisPayloadChars, kMaxAisPayloadChars);
-    char head[24];
+    char head[48];  // room for any two size_t (count <= 9 is checked above)
     std::snprintf(head, sizeof head, "AIVD%c,%zu,%zu,", own_ship ? 'O' : 'M', count, i + 1);
     std::string body(head);
     if (count > 1) body.push_back(static_cast<char>('0' + sequence_id));

@@ -64,7 +64,7 @@ void Session::tick_once() {
   if (tick % keyframe_interval_ticks_ == 0 &&
       (recording_.keyframes.empty() || recording_.keyframes.back().tick < tick)) {
     recording_.keyframes.push_back({tick, state_});
-    latest_keyframe_.store(std::make_shared<const Keyframe>(recording_.keyframes.back()), std::memory_order_release);
+    latest_keyframe_.store(std::make_shared<const Keyframe>(recording_.keyframes.back()));
   }
   while (!scheduled_.empty() && scheduled_.front().tick <= tick) {
     const Command command = std::move(scheduled_.front().command);
@@ -185,7 +185,7 @@ void Session::publish() {
   snapshot->overruns = overruns();
   snapshot->published_unix_ms =
       std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
-  snapshot_.store(std::move(snapshot), std::memory_order_release);
+  snapshot_.store(std::move(snapshot));
   snapshot_published_.notify_all();  // without the mutex: the writer never waits on a consumer
 }
 

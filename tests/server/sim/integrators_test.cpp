@@ -2,28 +2,12 @@
 
 #include <doctest/doctest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "lastmile/core/units.hpp"
 #include "lastmile/sim/integrators.hpp"
 #include "manoeuvres.hpp"
-
-namespace {
-// counts every allocation of the test binary while enabled
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_count.hpp"
 
 namespace lastmile::sim::testing {
 
@@ -100,15 +84,14 @@ TEST_CASE("a step does not allocate") {
   controls.anchor_down = true;
   controls.point_force_count = 1;
   controls.point_forces[0] = {50.0, 10.0, 0.0, 1e5};
-  g_allocations.store(0);
-  g_counting.store(true);
+  const long before = lastmile::testing::allocations_so_far();
+  REQUIRE(before > 0);  // the counter sees the set-up's allocations, so it counts at all
   for (int i = 0; i < 100; ++i) {
     step(ship, state, controls, env, 0.05, Integrator::rk4);
     step(ship, state, controls, env, 0.05, Integrator::heun);
     step(ship, state, controls, env, 0.05, Integrator::euler);
   }
-  g_counting.store(false);
-  CHECK(g_allocations.load() == 0);
+  CHECK(lastmile::testing::allocations_so_far() - before == 0);
   CHECK(std::isfinite(state.north_m));
 }
 

@@ -1,26 +1,12 @@
 #include <doctest/doctest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <new>
 
+#include "support/allocation_count.hpp"
 #include "world_test_support.hpp"
-
-namespace {
-// every allocation in this test binary is counted, so that a tick can be shown not to allocate
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace lastmile::world {
 namespace {
@@ -120,9 +106,10 @@ TEST_CASE("a tick does not allocate once the buffers have grown") {
   std::vector<Event> events;
   events.reserve(1000);
   for (int i = 0; i < 10; ++i) stepper.step(world, events);
-  const long before = g_allocations.load();
+  const long before = lastmile::testing::allocations_so_far();
+  REQUIRE(before > 0);  // the counter sees the set-up's allocations, so it counts at all
   for (int i = 0; i < 500; ++i) stepper.step(world, events);
-  CHECK(g_allocations.load() - before == 0);
+  CHECK(lastmile::testing::allocations_so_far() - before == 0);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include <thread>
 #include <vector>
 
+#include "lastmile/core/shared_slot.hpp"
 #include "lastmile/session/bounded_queue.hpp"
 #include "lastmile/session/command.hpp"
 #include "lastmile/session/command_check.hpp"
@@ -105,8 +106,9 @@ class Session {
   /// a tick already past applies at the next tick). Not while the paced loop runs.
   void schedule(LoggedCommand logged);
 
-  /// The latest snapshot (never null). Any thread; never blocks the writer.
-  std::shared_ptr<const Snapshot> snapshot() const { return snapshot_.load(std::memory_order_acquire); }
+  /// The latest snapshot (never null). Any thread; holds the writer up at most for the copy of
+  /// a pointer (core::SharedSlot).
+  std::shared_ptr<const Snapshot> snapshot() const { return snapshot_.load(); }
   /// Waits until a snapshot newer than tick `seen` is published, the loop is over, or `timeout`
   /// passes (a wake-up may rarely be missed: then the timeout bounds the wait). For a consumer
   /// thread; the writer only notifies, it never waits on this.
@@ -123,10 +125,9 @@ class Session {
   /// The recording so far (not while the paced loop runs).
   const Recording& recording() const { return recording_; }
   /// The newest keyframe the loop took (every keyframe_interval_s), or nullptr before the
-  /// first: a copy for storing while the loop runs. Any thread; never blocks the writer.
-  std::shared_ptr<const Keyframe> latest_keyframe() const {
-    return latest_keyframe_.load(std::memory_order_acquire);
-  }
+  /// first: a copy for storing while the loop runs. Any thread; holds the writer up at most for
+  /// the copy of a pointer.
+  std::shared_ptr<const Keyframe> latest_keyframe() const { return latest_keyframe_.load(); }
   /// The setup (scenario, port, ship types); immutable.
   const SessionSetup& setup() const { return *setup_; }
   /// The port.
@@ -165,8 +166,8 @@ class Session {
   std::vector<world::Event> tick_events_;  // scratch for one step
   ResultCallback on_result_;
 
-  std::atomic<std::shared_ptr<const Snapshot>> snapshot_;
-  std::atomic<std::shared_ptr<const Keyframe>> latest_keyframe_;  // the newest of recording_
+  core::SharedSlot<const Snapshot> snapshot_;
+  core::SharedSlot<const Keyframe> latest_keyframe_;  // the newest of recording_
   mutable std::mutex snapshot_wait_mutex_;               // consumers only
   mutable std::condition_variable snapshot_published_;  // notified by the writer
   std::atomic<RunState> run_state_{RunState::ready};
