@@ -16,6 +16,9 @@ builds=${SANITIZERS:-"asan tsan"}
 server_folders=$(cd "$here" && for f in tests/server/*/CMakeLists.txt; do printf '%s ' "$(dirname "$f")"; done)
 asan_folders=${ASAN_FOLDERS:-"$server_folders tests/hla-adapter tests/fuzz tests/security tests/fault"}
 tsan_folders=${TSAN_FOLDERS:-"tests/server/store tests/server/net tests/server/session tests/server/app"}
+# tests that measure real-time throughput, which the sanitizers' slow-down (2-3x ASan, 5-15x
+# TSan) makes meaningless: they run in make test
+skip=${SANITIZE_SKIP:-"^at 8x and 10x time scale every revolution the shore radar"}
 # UBSan reports abort the test; leak checks stay on; TSan fails the test on the first race
 # (tests/sanitizers/tsan.supp: the few reports that come from inside uninstrumented libstdc++)
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -43,7 +46,7 @@ for b in $builds; do
   echo "sanitize: $b built in $((built - start)) s"
   for f in $folders; do
     folder_start=$(date +%s)
-    (cd "$dir/$f" && ctest --output-on-failure -j "$jobs" --timeout 900 ${CTEST_ARGS:-}) || status=1
+    (cd "$dir/$f" && ctest --output-on-failure -j "$jobs" --timeout 900 -E "$skip" ${CTEST_ARGS:-}) || status=1
     echo "sanitize: $b $f: $(( $(date +%s) - folder_start )) s"
   done
   echo "sanitize: $b tests ran in $(( $(date +%s) - built )) s"
