@@ -16,9 +16,10 @@ builds=${SANITIZERS:-"asan tsan"}
 server_folders=$(cd "$here" && for f in tests/server/*/CMakeLists.txt; do printf '%s ' "$(dirname "$f")"; done)
 asan_folders=${ASAN_FOLDERS:-"$server_folders tests/hla-adapter tests/fuzz tests/security tests/fault"}
 tsan_folders=${TSAN_FOLDERS:-"tests/server/store tests/server/net tests/server/session tests/server/app"}
-# tests that measure real-time throughput, which the sanitizers' slow-down (2-3x ASan, 5-15x
-# TSan) makes meaningless: they run in make test
-skip=${SANITIZE_SKIP:-"^at 8x and 10x time scale every revolution the shore radar"}
+# tests that count radar frames in a fixed wall-clock window, which the sanitizers' slow-down
+# (2-3x ASan, 5-15x TSan) makes a test of the machine's speed: they run in make test
+asan_skip=${ASAN_SKIP:-"^at 8x and 10x time scale every revolution the shore radar"}
+tsan_skip=${TSAN_SKIP:-"$asan_skip|^a shore radar subscriber gets binary spoke frames|^exclusion areas over the wire stop automatic acquisition"}
 # UBSan reports abort the test; leak checks stay on; TSan fails the test on the first race
 # (tests/sanitizers/tsan.supp: the few reports that come from inside uninstrumented libstdc++)
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -27,8 +28,8 @@ export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:supp
 status=0
 for b in $builds; do
   case $b in
-    asan) sanitize="address;undefined"; folders=$asan_folders ;;
-    tsan) sanitize="thread"; folders=$tsan_folders ;;
+    asan) sanitize="address;undefined"; folders=$asan_folders; skip=$asan_skip ;;
+    tsan) sanitize="thread"; folders=$tsan_folders; skip=$tsan_skip ;;
     *) echo "sanitize.sh: unknown build '$b' (expected asan or tsan)" >&2; exit 2 ;;
   esac
   dir="$here/build/$b"
