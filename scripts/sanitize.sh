@@ -8,7 +8,7 @@
 # CTEST_ARGS is passed to ctest (e.g. "-R store"). Prints each build's and folder's wall time.
 # Warnings are not errors here: the release build holds -Werror, and GCC 12 reports false
 # positives under instrumentation (-Wmaybe-uninitialized in <regex>, -Wmismatched-new-delete
-# in the tests that count operator new, -Wformat-truncation at -O1).
+# in the tests that count operator new).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${JOBS:-2}
