@@ -148,7 +148,14 @@ describe('radar PPI in chromium', () => {
       guard_zones: [], exclusion_areas: [{ id: 1, shape: 'polygon', points }], plots: 0, tracks: [] };
     peer.radar.send(JSON.stringify({ v: 1, type: 'radar', seq: 2, tick: 600, data: scan }));
     await page.waitForFunction(() => document.querySelector('#radar-exclusions li')?.textContent.includes('excl 1 polygon 3 corners'));
-    const inside = await page.evaluate(([x, y]) => [...document.getElementById('radar-overlay').getContext('2d').getImageData(x, y, 1, 1).data], [330, 137]);
+    // The list is rebuilt when the scan arrives; the overlay is drawn on the next animation
+    // frame, which a busy machine can put off: wait for the fill rather than read it at once.
+    const fill_at = [330, 137];
+    await page.waitForFunction(([x, y]) => {
+      const p = document.getElementById('radar-overlay').getContext('2d').getImageData(x, y, 1, 1).data;
+      return p[3] > 0 && p[0] > p[1];
+    }, fill_at, { timeout: 10000 }).catch(() => {});
+    const inside = await page.evaluate(([x, y]) => [...document.getElementById('radar-overlay').getContext('2d').getImageData(x, y, 1, 1).data], fill_at);
     assert.ok(inside[3] > 0 && inside[0] > inside[1], `exclusion area fill ${inside}`);
     assert.equal(await page.locator('#panel-radar input[data-control=sea_pct]').inputValue(), '90');
     assert.equal(await page.locator('#panel-radar input[data-control=rain_pct]').inputValue(), '40');

@@ -194,6 +194,9 @@ describe('web tower against the real lastmile-server', () => {
     assert.ok(Math.abs(seen.fog_m - 1852) < 1, `the haze closes in at the visibility: ${seen.fog_m}`);
     assert.ok(seen.sky[2] > seen.sky[0] + 30, `sky: ${seen.sky}`);
     assert.ok(seen.water[2] > seen.water[0] && seen.water[2] < seen.sky[2], `water: ${seen.water}`);
+    // The instructor's truth feed reaches this test on its own socket; on a busy machine its
+    // frame for the moment the page drew may not have come in yet.
+    await instructor.next((m) => m.type === 'truth' && m.data.t_s >= seen.t_s, 20000, `a truth frame after t = ${seen.t_s} s`);
     const truth = instructor.received.filter((m) => m.type === 'truth');
     const latest = truth_at(truth, 'kcs', seen.t_s);
     assert.ok(latest, `truth frames around t = ${seen.t_s} s`);
