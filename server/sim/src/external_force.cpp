@@ -1,4 +1,7 @@
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include "lastmile/sim/ship_model.hpp"
 #include "model_detail.hpp"
@@ -6,29 +9,8 @@
 namespace lastmile::sim {
 
 namespace {
-// below this relative wind speed [m/s] the wind force is zero
-constexpr double kCalmAir_mps = 1e-9;
 // centre of effort of the wind moves by this fraction of L_oa from head to stern wind
 constexpr double kWindLeverShift = 0.09;
-
-// Blendermann wind wrench for the apparent wind velocity (towards) air_x, air_y in frame B.
-// With V the apparent wind speed and gamma its angle off the bow, cos(gamma) = -air_x / V and
-// sin(gamma) = -air_y / V, so X = X_kgpm air_x V / D, Y = Y_kgpm air_y V / D with
-// D = 1 - cross air_x^2 air_y^2 / V^4: one square root and one division, no angle.
-Wrench wind_from_air(const detail::WindConstants& w, double air_x, double air_y) {
-  const double V2 = air_x * air_x + air_y * air_y;
-  if (V2 < kCalmAir_mps * kCalmAir_mps) return {};
-  const double V = std::sqrt(V2);
-  // E = D V^4; with inv = 1 / (V E): V / D = V^6 inv and 1 / V = E inv
-  const double E = V2 * V2 - w.cross * (air_x * air_x) * (air_y * air_y);
-  const double inv = 1.0 / (V * E);
-  const double V_over_D = V2 * V2 * V2 * inv;
-  const double X = w.X_kgpm * air_x * V_over_D;
-  const double Y = w.Y_kgpm * air_y * V_over_D;
-  // the centre of effort moves aft from head to stern wind: s_L + 0.09 L_oa cos(gamma)
-  const double lever = w.centroid_m - w.lever_shift_m * air_x * E * inv;
-  return {X, Y, Y * lever};
-}
 
 bool has_wind_areas(const WindParams& w) {
   return w.lateral_area_m2 > 0.0 || w.frontal_area_m2 > 0.0;
@@ -47,7 +29,8 @@ Wrench wind_force(const ShipParams& params, const EnvSample& env, double psi_rad
     air_x -= env.wind_speed_mps * std::cos(rel_from);
     air_y -= env.wind_speed_mps * std::sin(rel_from);
   }
-  return wind_from_air(detail::wind_constants(params.wind, env.air_density_kgpm3), air_x, air_y);
+  return detail::wind_from_air(detail::wind_constants(params.wind, env.air_density_kgpm3), air_x,
+                               air_y);
 }
 
 namespace detail {
@@ -66,23 +49,9 @@ WindConstants wind_constants(const WindParams& wind, double air_density_kgpm3) {
   return c;
 }
 
-Wrench wind_force_with_heading(const EnvSample& env,
-                               const StepEnvironment& step_env, double cos_psi, double sin_psi,
-                               double u_ground_mps, double v_ground_mps) {
-  if (!step_env.wind) return {};
-  double air_x = -u_ground_mps;
-  double air_y = -v_ground_mps;
-  if (env.wind_speed_mps != 0.0) {
-    // cos and sin of (wind_from - psi) by angle addition
-    const double cos_rel = step_env.wind_cos_from * cos_psi + step_env.wind_sin_from * sin_psi;
-    const double sin_rel = step_env.wind_sin_from * cos_psi - step_env.wind_cos_from * sin_psi;
-    air_x -= env.wind_speed_mps * cos_rel;
-    air_y -= env.wind_speed_mps * sin_rel;
-  }
-  return wind_from_air(step_env.wind_constants, air_x, air_y);
-}
+namespace {
 
-StepEnvironment step_environment(const ShipParams& params, const EnvSample& env) {
+StepEnvironment compute_step_environment(const ShipParams& params, const EnvSample& env) {
   // cosine and sine of the last angles seen on this thread (exact inputs, so a hit returns
   // the very same values; the current and wind directions seldom change between steps)
   struct TrigMemo {
@@ -113,6 +82,55 @@ StepEnvironment step_environment(const ShipParams& params, const EnvSample& env)
   }
   e.thrusters = params.bow_thruster.present || params.stern_thruster.present;
   return e;
+}
+
+// A step environment computed on this thread, with the exact inputs it came from: the ship's
+// parameters (object and revision) and the environment sample without its time and waves.
+struct StepEnvironmentMemo {
+  const ShipParams* params = nullptr;
+  std::uint64_t revision = 0;
+  double wind_speed_mps = 0.0;
+  double wind_from_rad = 0.0;
+  double current_speed_mps = 0.0;
+  double current_set_rad = 0.0;
+  double depth_m = 0.0;
+  double water_density_kgpm3 = 0.0;
+  double air_density_kgpm3 = 0.0;
+  StepEnvironment env;
+};
+
+// memo slots per thread, chosen by the parameters' revision (several ships on one thread)
+constexpr std::size_t kStepEnvironmentMemos = 16;
+
+bool same_inputs(const StepEnvironmentMemo& m, const ShipParams& params, const EnvSample& env) {
+  return m.params == &params && m.revision == params.derived.revision &&
+         m.wind_speed_mps == env.wind_speed_mps && m.wind_from_rad == env.wind_from_rad &&
+         m.current_speed_mps == env.current_speed_mps &&
+         m.current_set_rad == env.current_set_rad && m.depth_m == env.depth_m &&
+         m.water_density_kgpm3 == env.water_density_kgpm3 &&
+         m.air_density_kgpm3 == env.air_density_kgpm3;
+}
+
+}  // namespace
+
+const StepEnvironment& step_environment(const ShipParams& params, const EnvSample& env) {
+  // a ship's surroundings seldom change between steps: a hit returns the very same values
+  thread_local std::array<StepEnvironmentMemo, kStepEnvironmentMemos> memos;
+  StepEnvironmentMemo& m = memos[params.derived.revision % kStepEnvironmentMemos];
+  if (!same_inputs(m, params, env)) {
+    // parameters never finalised (revision 0) are never found again
+    m.params = params.derived.revision != 0 ? &params : nullptr;
+    m.revision = params.derived.revision;
+    m.wind_speed_mps = env.wind_speed_mps;
+    m.wind_from_rad = env.wind_from_rad;
+    m.current_speed_mps = env.current_speed_mps;
+    m.current_set_rad = env.current_set_rad;
+    m.depth_m = env.depth_m;
+    m.water_density_kgpm3 = env.water_density_kgpm3;
+    m.air_density_kgpm3 = env.air_density_kgpm3;
+    m.env = compute_step_environment(params, env);
+  }
+  return m.env;
 }
 
 }  // namespace detail

@@ -193,18 +193,18 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   const SinCos heading_trig = phase_sin_cos(start.psi_rad);
   const detail::SinCos start_heading{heading_trig.sin, heading_trig.cos};
   // depth, current and wind direction hold over the step: their factors once, not per stage
-  detail::StepEnvironment step_env = detail::step_environment(params, env);
+  const detail::StepEnvironment& step_env = detail::step_environment(params, env);
   // heave, pitch and roll move only in waves or while they decay; the anchor only when down
   const SeakeepingState& sea = start.seakeeping;
-  step_env.seakeeping = (env.wave_excitation != nullptr && env.wave_excitation->count > 0) ||
-                        sea.z_m != 0.0 || sea.w_mps != 0.0 || sea.phi_rad != 0.0 ||
-                        sea.p_radps != 0.0 || sea.theta_rad != 0.0 || sea.q_radps != 0.0;
-  const bool extras = step_env.seakeeping || start.anchor_deployed;
+  const bool seakeeping = (env.wave_excitation != nullptr && env.wave_excitation->count > 0) ||
+                          sea.z_m != 0.0 || sea.w_mps != 0.0 || sea.phi_rad != 0.0 ||
+                          sea.p_radps != 0.0 || sea.theta_rad != 0.0 || sea.q_radps != 0.0;
+  const bool extras = seakeeping || start.anchor_deployed;
   RudderTrig rudder(state.delta_rad);
-  const auto derivatives_at = [&](const EnvSample& e) {
+  const auto derivatives_at = [&](const EnvSample& e) __attribute__((always_inline)) {
     const detail::SinCos heading = detail::rotate(start_heading, state.psi_rad - start.psi_rad);
-    return detail::derivatives_with_heading(params, state, controls, e, step_env, heading.cos,
-                                            heading.sin, rudder.at(state.delta_rad));
+    return detail::derivatives_with_heading(params, state, controls, e, step_env, seakeeping,
+                                            heading.cos, heading.sin, rudder.at(state.delta_rad));
   };
   switch (integrator) {
     case Integrator::euler: {

@@ -169,6 +169,43 @@ ComponentResponse component_response(const SeakeepingParams& params, const WaveC
                             heading_rad, wave.from_rad);
 }
 
+// the oscillators and model constants of one set of parameters, which depend on nothing else
+struct ParamsConstants {
+  SeakeepingParams params;
+  SeakeepingOscillator heave;
+  SeakeepingOscillator pitch;
+  SeakeepingOscillator roll;
+  ModelConstants model;
+  bool valid = false;
+};
+
+bool same_params(const SeakeepingParams& a, const SeakeepingParams& b) {
+  return a.length_m == b.length_m && a.breadth_m == b.breadth_m && a.draught_m == b.draught_m &&
+         a.block_coefficient == b.block_coefficient && a.displacement_m3 == b.displacement_m3 &&
+         a.water_density_kgpm3 == b.water_density_kgpm3 &&
+         a.gm_transverse_m == b.gm_transverse_m &&
+         a.roll_natural_period_s == b.roll_natural_period_s &&
+         a.roll_viscous_damping_ratio == b.roll_viscous_damping_ratio &&
+         a.roll_excitation == b.roll_excitation;
+}
+
+// The ParamsConstants of `params`. An excitation is rebuilt whenever the ship's speed or heading
+// has moved on (every few steps in a turn), and its oscillators cost more than one wave
+// component: the last ones computed on this thread are kept with a copy of the parameters they
+// came from, so that a hit gives the very same values.
+const ParamsConstants& params_constants(const SeakeepingParams& params) {
+  thread_local ParamsConstants memo;
+  if (!memo.valid || !same_params(memo.params, params)) {
+    memo.params = params;
+    memo.heave = heave_oscillator(params);
+    memo.pitch = pitch_oscillator(params);
+    memo.roll = roll_oscillator(params);
+    memo.model = model_constants(params);
+    memo.valid = true;
+  }
+  return memo;
+}
+
 // forcing (cos, sin coefficients) that gives `response` through the constant oscillator
 void equivalent_forcing(const Complex& response, const SeakeepingOscillator& oscillator,
                         double amplitude_m, double encounter_radps, double& cos_coef,
@@ -259,13 +296,24 @@ SeakeepingOscillator roll_oscillator(const SeakeepingParams& params) {
 SeakeepingExcitation seakeeping_excitation(const SeakeepingParams& params, const WaveField& waves,
                                            double speed_mps, double heading_rad) {
   SeakeepingExcitation out;
-  out.heave = heave_oscillator(params);
-  out.pitch = pitch_oscillator(params);
-  out.roll = roll_oscillator(params);
+  build_seakeeping_excitation(out, params, waves, speed_mps, heading_rad);
+  return out;
+}
+
+void build_seakeeping_excitation(SeakeepingExcitation& out, const SeakeepingParams& params,
+                                 const WaveField& waves, double speed_mps, double heading_rad) {
+  const ParamsConstants& fixed = params_constants(params);
+  out.heave = fixed.heave;
+  out.pitch = fixed.pitch;
+  out.roll = fixed.roll;
   out.speed_mps = speed_mps;
   out.heading_rad = heading_rad;
-  out.count = std::min(waves.count, kMaxWaveComponents);
-  const ModelConstants constants = model_constants(params);
+  // terms a larger sea left beyond the new count are cleared: `out` equals what
+  // seakeeping_excitation() returns
+  const std::size_t count = std::min(waves.count, kMaxWaveComponents);
+  for (std::size_t i = count; i < out.count; ++i) out.terms[i] = {};
+  out.count = count;
+  const ModelConstants& constants = fixed.model;
   for (std::size_t i = 0; i < out.count; ++i) {
     const WaveComponent& c = waves.components[i];
     const ComponentResponse r = component_response(params, constants, c.frequency_radps, speed_mps,
@@ -283,7 +331,6 @@ SeakeepingExcitation seakeeping_excitation(const SeakeepingParams& params, const
     equivalent_forcing(r.roll_radpm, out.roll, c.amplitude_m, r.encounter_radps, term.roll_cos_rad,
                        term.roll_sin_rad);
   }
-  return out;
 }
 
 bool seakeeping_excitation_is_current(const SeakeepingExcitation& excitation, double speed_mps,

@@ -1,6 +1,8 @@
 #include "lastmile/sim/ship_params.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "lastmile/core/assert.hpp"
@@ -47,6 +49,8 @@ void finalise_ship_params(ShipParams& params) {
   c.calm_excitation.heave = heave_oscillator(params.seakeeping);
   c.calm_excitation.pitch = pitch_oscillator(params.seakeeping);
   c.calm_excitation.roll = roll_oscillator(params.seakeeping);
+  static std::atomic<std::uint64_t> next_revision{1};
+  c.revision = next_revision.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace lastmile::sim

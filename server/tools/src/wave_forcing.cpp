@@ -15,7 +15,7 @@ void WaveForcing::prepare(sim::EnvSample& env, const sim::ShipState& state, doub
   }
   const double speed_mps = std::sqrt(state.u_mps * state.u_mps + state.v_mps * state.v_mps);
   if (!built_ || !sim::seakeeping_excitation_is_current(excitation_, speed_mps, state.psi_rad)) {
-    excitation_ = sim::seakeeping_excitation(params_, waves_, speed_mps, state.psi_rad);
+    sim::build_seakeeping_excitation(excitation_, params_, waves_, speed_mps, state.psi_rad);
     built_ = true;
   }
   env.wave_excitation = &excitation_;

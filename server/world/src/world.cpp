@@ -93,8 +93,8 @@ const sim::SeakeepingExcitation* wave_excitation(Vessel& vessel, const Weather& 
   if (!vessel.wave_excitation_valid || vessel.wave_excitation_sea != weather.sea_revision ||
       !sim::seakeeping_excitation_is_current(vessel.wave_excitation, speed_mps,
                                              vessel.state.psi_rad)) {
-    vessel.wave_excitation = sim::seakeeping_excitation(vessel.params->seakeeping, weather.waves,
-                                                        speed_mps, vessel.state.psi_rad);
+    sim::build_seakeeping_excitation(vessel.wave_excitation, vessel.params->seakeeping,
+                                     weather.waves, speed_mps, vessel.state.psi_rad);
     vessel.wave_excitation_valid = true;
     vessel.wave_excitation_sea = weather.sea_revision;
   }

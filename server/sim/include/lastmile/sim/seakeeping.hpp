@@ -194,6 +194,13 @@ SeakeepingOscillator roll_oscillator(const SeakeepingParams& params);
 SeakeepingExcitation seakeeping_excitation(const SeakeepingParams& params, const WaveField& waves,
                                            double speed_mps, double heading_rad);
 
+/// seakeeping_excitation() written into `out` in place (the excitation holds room for
+/// kMaxWaveComponents terms, and a ship in a turn rebuilds it every few steps): only the terms
+/// in use are written, and those a larger sea used before are cleared. Precondition: `out` is
+/// value-initialised or was built by these functions (its count tells which terms it used).
+void build_seakeeping_excitation(SeakeepingExcitation& out, const SeakeepingParams& params,
+                                 const WaveField& waves, double speed_mps, double heading_rad);
+
 /// True while `excitation` is still good for speed_mps and heading_rad: within 0.02 m/s and
 /// 0.2 deg of what it was built for (response amplitudes then differ by well under 1 %; the
 /// encounter phase is always exact because it comes from the position).

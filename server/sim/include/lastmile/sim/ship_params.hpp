@@ -10,6 +10,7 @@
 /// A ShipParams is immutable once built (use shipfile::load_ship_file, or fill it by hand and
 /// call finalise_ship_params() once); after that it may be shared between threads.
 
+#include <cstdint>
 #include <string>
 
 #include "lastmile/sim/seakeeping.hpp"
@@ -160,6 +161,9 @@ struct DerivedShipConstants {
   /// Heave, pitch and roll oscillators with no wave forcing: used when the environment has no
   /// wave excitation (free decay in calm water).
   SeakeepingExcitation calm_excitation;
+  /// Set anew by every finalise_ship_params() call (never 0 after one): with the object's
+  /// address it tells the model's per-step caches which parameters they hold.
+  std::uint64_t revision = 0;
 };
 
 /// Everything the model needs about one ship. Immutable once finalised.
@@ -188,9 +192,11 @@ struct ShipParams {
 };
 
 /// Fills `params.derived` from the other fields (including the calm-water seakeeping
-/// oscillators, so `seakeeping` must be valid: seakeeping_params_error() empty). Call once after filling a ShipParams by hand
-/// (the ship-file loader calls it). Precondition: the primary fields are valid (positive
-/// lengths, mass and density); violations abort through LASTMILE_DEMAND.
+/// oscillators, so `seakeeping` must be valid: seakeeping_params_error() empty). Call it after
+/// filling a ShipParams by hand (the ship-file loader calls it), and again after changing any
+/// field of a finalised one: the model caches what it derives per step under the revision.
+/// Precondition: the primary fields are valid (positive lengths, mass and density); violations
+/// abort through LASTMILE_DEMAND.
 void finalise_ship_params(ShipParams& params);
 
 }  // namespace lastmile::sim
