@@ -42,6 +42,7 @@ inline constexpr double kIncrementLimit_rad = 0.05;
 
 /// sin and cos of x [rad], the short series to x^13 / x^14 when |x| <= kShortSeriesLimit_rad
 /// (the usual rudder angles), sin_cos() otherwise.
+[[gnu::always_inline]]
 inline SinCos sin_cos_rudder(double x) {
   if (std::abs(x) > kShortSeriesLimit_rad) return sin_cos(x);
   const double x2 = x * x;
@@ -53,6 +54,7 @@ inline SinCos sin_cos_rudder(double x) {
 }
 
 /// sin and cos of (a + h) from those of a and a small h (angle addition).
+[[gnu::always_inline]]
 inline SinCos rotate(const SinCos& a, double h) {
   if (h == 0.0) return a;  // the first stage of a step
   SinCos d;
@@ -79,6 +81,7 @@ inline constexpr double kAsinMaxError_rad = 5e-16;
 /// Chebyshev interpolant of asin(sqrt(t)) / sqrt(t) on t in [0, 0.25] (coefficients derived for
 /// this project from that definition), evaluated by Estrin's scheme for a short dependency chain;
 /// std::asin beyond. Odd in x exactly (mirror symmetry of the model holds bit for bit).
+[[gnu::always_inline]]
 inline double fast_asin(double x) {
   if (!(std::abs(x) <= kAsinPolynomialLimit)) return std::asin(x);
   constexpr double c0 = 1.0;
@@ -124,6 +127,7 @@ inline constexpr double kExpMaxRelativeError = 5e-16;
 /// [-ln 2 / 2, ln 2 / 2] (coefficients derived for this project from that definition) in
 /// Estrin's scheme, times 2^k built in the exponent bits. std::exp for |x| > kExpReductionLimit
 /// and NaN. Plain arithmetic: the same bits on every machine (default rounding mode).
+[[gnu::always_inline]]
 inline double fast_exp(double x) {
   if (!(std::abs(x) <= kExpReductionLimit)) return std::exp(x);
   constexpr double kInvLn2 = 1.4426950408889634;

@@ -2,6 +2,8 @@
 /// \file force_kernels.hpp
 /// Internal: the hull, propeller and rudder forces as inline functions, so that
 /// derivatives_with_heading() compiles them into one body (they run four times per RK4 step).
+/// Always inline: left to itself GCC calls the larger ones out of line from the integrator's
+/// step, and every live floating-point value is saved and restored around each call.
 /// The public hull_force(), propeller_force(), propeller_thrust() and rudder_force() call these.
 /// Everything that holds over a step (water density, depth, the ship's dimensions) is folded
 /// into ForceConstants once per step; the stages only do the state-dependent arithmetic.
@@ -92,6 +94,7 @@ struct PropellerInflow {
 
 /// Drift angle and the effective wake (MMG eq. 16, either wake model; no wake when moving
 /// astern), with beta_P = beta - x'_P r' and r' = r L / U.
+[[gnu::always_inline]]
 inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, double v_mps,
                                         double r_radps) {
   PropellerInflow in;
@@ -123,6 +126,7 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
 
 /// Thrust [N] for a given inflow, shaft speed and pitch ratio: rho D^2 (K_T n^2 D^2) multiplied
 /// out, so that n -> 0 stays finite (the k_2 u_P^2 term is a locked propeller's drag).
+[[gnu::always_inline]]
 inline double thrust_from_inflow(const ShipParams& params, const ForceConstants& c,
                                  double u_P_mps, double n_rps, double pitch_ratio) {
   const PropellerParams& p = params.propeller;
@@ -144,6 +148,7 @@ inline double thrust_from_inflow(const ShipParams& params, const ForceConstants&
 /// Rudder wrench (MMG eq. 27-35) for a given inflow, rudder angle (its sin_cos_rudder()) and
 /// thrust. u_R^2 = epsilon^2 |eta wash|wash| + (1 - eta) u_P|u_P|| enters U_R directly, so the
 /// two square roots of u_R and U_R do not wait on each other.
+[[gnu::always_inline]]
 inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants& c,
                                  const PropellerInflow& in, const SinCos& delta,
                                  double thrust_N) {
@@ -172,6 +177,7 @@ inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants&
 }
 
 /// Propeller wrench (thrust less deduction, side force) for a given thrust, as propeller_force().
+[[gnu::always_inline]]
 inline Wrench propeller_wrench(const ShipParams& params, double thrust_N) {
   const PropellerParams& p = params.propeller;
   // a right-handed propeller running ahead pushes the stern to starboard
@@ -182,6 +188,7 @@ inline Wrench propeller_wrench(const ShipParams& params, double thrust_N) {
 
 /// Hull wrench (MMG eq. 10 in the form of HullCoefficients), as hull_force(); `speed_mps` and
 /// `inv_speed_spm` are sqrt(u^2 + v^2) and its inverse (any value at rest).
+[[gnu::always_inline]]
 inline Wrench hull_wrench(const ShipParams& params, const HullCoefficients& k, double u_mps,
                           double v_mps, double r_radps, double speed_mps, double inv_speed_spm) {
   // the reference speed never falls below r L, so r' stays within [-1, 1] at low speed

@@ -201,10 +201,27 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
                           sea.p_radps != 0.0 || sea.theta_rad != 0.0 || sea.q_radps != 0.0;
   const bool extras = seakeeping || start.anchor_deployed;
   RudderTrig rudder(state.delta_rad);
+  // wave phases: those of the step's start, moved on to each later stage's place and time by
+  // angle addition (one sine and cosine per wave component and step)
+  const SeakeepingExcitation* waves = env.wave_excitation;
+  const bool in_waves = seakeeping && waves != nullptr && waves->count > 0;
+  WavePhases start_phases;
+  WavePhases stage_phases;
+  if (in_waves) wave_phases(*waves, start.north_m, start.east_m, env.time_s, start_phases);
   const auto derivatives_at = [&](const EnvSample& e) __attribute__((always_inline)) {
     const detail::SinCos heading = detail::rotate(start_heading, state.psi_rad - start.psi_rad);
+    const WavePhases* phases = nullptr;
+    if (in_waves) {
+      phases = &start_phases;
+      if (e.time_s != env.time_s) {
+        advance_wave_phases(*waves, start_phases, state.north_m - start.north_m,
+                            state.east_m - start.east_m, e.time_s - env.time_s, stage_phases);
+        phases = &stage_phases;
+      }
+    }
     return detail::derivatives_with_heading(params, state, controls, e, step_env, seakeeping,
-                                            heading.cos, heading.sin, rudder.at(state.delta_rad));
+                                            phases, heading.cos, heading.sin,
+                                            rudder.at(state.delta_rad));
   };
   switch (integrator) {
     case Integrator::euler: {

@@ -61,6 +61,7 @@ inline constexpr double kCalmAir_mps = 1e-9;
 /// With V the apparent wind speed and gamma its angle off the bow, cos(gamma) = -air_x / V and
 /// sin(gamma) = -air_y / V, so X = X_kgpm air_x V / D, Y = Y_kgpm air_y V / D with
 /// D = 1 - cross air_x^2 air_y^2 / V^4: one square root and one division, no angle.
+[[gnu::always_inline]]
 inline Wrench wind_from_air(const WindConstants& w, double air_x, double air_y) {
   const double V2 = air_x * air_x + air_y * air_y;
   if (V2 < kCalmAir_mps * kCalmAir_mps) return {};
@@ -78,6 +79,7 @@ inline Wrench wind_from_air(const WindConstants& w, double air_x, double air_y) 
 
 /// wind_force() with the heading's cosine and sine already known (the true wind direction
 /// relative to the bow by angle addition instead of libm).
+[[gnu::always_inline]]
 inline Wrench wind_force_with_heading(const EnvSample& env, const StepEnvironment& step_env,
                                       double cos_psi, double sin_psi, double u_ground_mps,
                                       double v_ground_mps) {
@@ -99,14 +101,18 @@ AnchorPull anchor_pull(const ShipParams& params, const ShipState& state, double 
                        double cos_psi, double sin_psi);
 
 /// seakeeping_derivatives(), except at rest in calm water, where every rate is exactly zero (as
-/// that function finds too): the call is skipped here, where it would cost more than the test
+/// that function finds too): the call is skipped here, where it would cost more than the test.
+/// With `phases` (those of the state's place and time) the terms' phases are not computed again.
+[[gnu::always_inline]]
 inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
-                                        const ShipState& state, double time_s) {
+                                        const ShipState& state, double time_s,
+                                        const WavePhases* phases) {
   const SeakeepingState& w = state.seakeeping;
   if (waves.count == 0 && w.z_m == 0.0 && w.w_mps == 0.0 && w.phi_rad == 0.0 &&
       w.p_radps == 0.0 && w.theta_rad == 0.0 && w.q_radps == 0.0) {
     return {};
   }
+  if (phases != nullptr) return seakeeping_derivatives(waves, w, *phases);
   return seakeeping_derivatives(waves, w, state.north_m, state.east_m, time_s);
 }
 
@@ -114,12 +120,15 @@ inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
 /// the step environment already known (the integrator rotates the heading from the step's start
 /// instead of calling libm at every stage, and reuses the rudder's where the angle repeats).
 /// `seakeeping`: heave, pitch and roll may move (false only where the caller knows that there
-/// are no waves and the ship is at rest in them, so that every rate is zero). Always inline:
-/// the integrator compiles its stages into one body with it.
-[[gnu::always_inline]] inline StateDot derivatives_with_heading(
-    const ShipParams& params, const ShipState& state, const ShipControls& controls,
-    const EnvSample& env, const StepEnvironment& step_env, bool seakeeping, double cos_psi,
-    double sin_psi, const SinCos& rudder) {
+/// are no waves and the ship is at rest in them, so that every rate is zero); `wave_phases`:
+/// those of the wave excitation's terms at the state's place and time, or nullptr (computed
+/// here). Always inline: the integrator compiles its stages into one body with it.
+[[gnu::always_inline]]
+inline StateDot derivatives_with_heading(const ShipParams& params, const ShipState& state,
+                                         const ShipControls& controls, const EnvSample& env,
+                                         const StepEnvironment& step_env, bool seakeeping,
+                                         const WavePhases* wave_phases, double cos_psi,
+                                         double sin_psi, const SinCos& rudder) {
   const double u = state.u_mps;
   const double v = state.v_mps;
   const double r = state.r_radps;
@@ -169,7 +178,7 @@ inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
   // heave, pitch and roll (uncoupled oscillators of seakeeping.hpp)
   const SeakeepingExcitation& waves =
       env.wave_excitation != nullptr ? *env.wave_excitation : c.calm_excitation;
-  if (seakeeping) dot.seakeeping = seakeeping_rates(waves, state, env.time_s);
+  if (seakeeping) dot.seakeeping = seakeeping_rates(waves, state, env.time_s, wave_phases);
   return dot;
 }
 

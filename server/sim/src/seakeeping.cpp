@@ -5,6 +5,7 @@
 #include <complex>
 #include <sstream>
 
+#include "fast_math.hpp"
 #include "lastmile/core/angles.hpp"
 #include "lastmile/core/units.hpp"
 
@@ -352,18 +353,48 @@ SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
       state.p_radps == 0.0 && state.theta_rad == 0.0 && state.q_radps == 0.0) {
     return {};
   }
+  WavePhases phases;
+  wave_phases(excitation, north_m, east_m, time_s, phases);
+  return seakeeping_derivatives(excitation, state, phases);
+}
+
+void wave_phases(const SeakeepingExcitation& excitation, double north_m, double east_m,
+                 double time_s, WavePhases& out) {
+  for (std::size_t i = 0; i < excitation.count; ++i) {
+    const SeakeepingExcitation::Term& t = excitation.terms[i];
+    const double phase = t.frequency_radps * time_s + t.k_north_radpm * north_m +
+                         t.k_east_radpm * east_m + t.phase_rad;
+    const SinCos trig = phase_sin_cos(phase);
+    out.cos[i] = trig.cos;
+    out.sin[i] = trig.sin;
+  }
+}
+
+void advance_wave_phases(const SeakeepingExcitation& excitation, const WavePhases& base,
+                         double d_north_m, double d_east_m, double d_time_s, WavePhases& out) {
+  for (std::size_t i = 0; i < excitation.count; ++i) {
+    const SeakeepingExcitation::Term& t = excitation.terms[i];
+    const double change_rad =
+        t.frequency_radps * d_time_s + t.k_north_radpm * d_north_m + t.k_east_radpm * d_east_m;
+    const detail::SinCos moved = detail::rotate({base.sin[i], base.cos[i]}, change_rad);
+    out.cos[i] = moved.cos;
+    out.sin[i] = moved.sin;
+  }
+}
+
+SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
+                                       const SeakeepingState& state, const WavePhases& phases) {
   // sum of the component forcings (linear superposition), each at its own encounter phase
   double heave_m = 0.0;
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
   for (std::size_t i = 0; i < excitation.count; ++i) {
     const SeakeepingExcitation::Term& t = excitation.terms[i];
-    const double phase = t.frequency_radps * time_s + t.k_north_radpm * north_m +
-                         t.k_east_radpm * east_m + t.phase_rad;
-    const SinCos trig = phase_sin_cos(phase);
-    heave_m += t.heave_cos_m * trig.cos + t.heave_sin_m * trig.sin;
-    pitch_rad += t.pitch_cos_rad * trig.cos + t.pitch_sin_rad * trig.sin;
-    roll_rad += t.roll_cos_rad * trig.cos + t.roll_sin_rad * trig.sin;
+    const double c = phases.cos[i];
+    const double s = phases.sin[i];
+    heave_m += t.heave_cos_m * c + t.heave_sin_m * s;
+    pitch_rad += t.pitch_cos_rad * c + t.pitch_sin_rad * s;
+    roll_rad += t.roll_cos_rad * c + t.roll_sin_rad * s;
   }
   // x'' = wn^2 (f - x) - 2 zeta wn x' (seed eq. 23-25 divided by their stiffness)
   const auto acceleration = [](const SeakeepingOscillator& o, double force, double x, double rate) {

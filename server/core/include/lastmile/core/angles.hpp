@@ -10,6 +10,8 @@ namespace lastmile::core {
 
 /// Wraps an angle [rad] into [0, 2*pi).
 inline double wrap_two_pi(double angle_rad) {
+  // already in range (a heading after a step, mostly): fmod would return it unchanged
+  if (angle_rad >= 0.0 && angle_rad < kTwoPi) return angle_rad;
   double wrapped = std::fmod(angle_rad, kTwoPi);
   if (wrapped < 0.0) wrapped += kTwoPi;
   // fmod of a tiny negative number plus 2*pi can round to exactly 2*pi

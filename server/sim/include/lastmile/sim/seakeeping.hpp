@@ -214,6 +214,29 @@ SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
                                        const SeakeepingState& state, double north_m, double east_m,
                                        double time_s);
 
+/// The cosine and sine of each term's phase of one excitation at one place and time: entries
+/// 0 .. count - 1 are in use. Plain storage, left uninitialised until filled.
+struct WavePhases {
+  double cos[kMaxWaveComponents];  ///< cos(phase) of each term [-]
+  double sin[kMaxWaveComponents];  ///< sin(phase) of each term [-]
+};
+
+/// Fills `out` with the phases of every term of `excitation` with the midship point at NED
+/// north_m, east_m [m] at time time_s [s] (one sine and cosine per term).
+void wave_phases(const SeakeepingExcitation& excitation, double north_m, double east_m,
+                 double time_s, WavePhases& out);
+
+/// Fills `out` with the phases `base` moved on by d_north_m, d_east_m [m] and d_time_s [s]:
+/// each term's by angle addition of its small phase change, cheaper than wave_phases() (the
+/// integrator's later stages of a step, a fraction of a wavelength from the first).
+void advance_wave_phases(const SeakeepingExcitation& excitation, const WavePhases& base,
+                         double d_north_m, double d_east_m, double d_time_s, WavePhases& out);
+
+/// seakeeping_derivatives() with the phases of the terms already known (wave_phases() at the
+/// midship point and time, or advance_wave_phases()).
+SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
+                                       const SeakeepingState& state, const WavePhases& phases);
+
 /// The same, building the excitation on each call (convenient, about ten times slower per
 /// component): seed eq. 23-25 for `waves` at speed_mps [m/s], heading_rad [rad], midship at
 /// north_m, east_m [m], time time_s [s].
