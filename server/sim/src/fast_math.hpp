@@ -77,13 +77,17 @@ inline constexpr double kAsinPolynomialLimit = 0.5;
 /// about two units in the last place at 0.5, none beyond kAsinPolynomialLimit).
 inline constexpr double kAsinMaxError_rad = 5e-16;
 
-/// asin(x) for x in [-1, 1]: for |x| <= kAsinPolynomialLimit, x p(x^2) with p of degree 12, the
-/// Chebyshev interpolant of asin(sqrt(t)) / sqrt(t) on t in [0, 0.25] (coefficients derived for
-/// this project from that definition), evaluated by Estrin's scheme for a short dependency chain;
-/// std::asin beyond. Odd in x exactly (mirror symmetry of the model holds bit for bit).
+/// asin(x) for x in [-1, 1] with t = x^2 supplied (to within rounding, in [0, 1]): for
+/// t <= kAsinPolynomialLimit^2, x p(t) with p of degree 12, the Chebyshev interpolant of
+/// asin(sqrt(t)) / sqrt(t) on t in [0, 0.25] (coefficients derived for this project from that
+/// definition), evaluated by Estrin's scheme for a short dependency chain; std::asin beyond.
+/// The caller may get t apart from x: the drift angle's sine is -v / U, and its square
+/// v^2 / (u^2 + v^2) comes from a division side by side with the square root of U, so that the
+/// polynomial does not wait for both in a row. Odd in x exactly when t is even (mirror symmetry
+/// of the model holds bit for bit).
 [[gnu::always_inline]]
-inline double fast_asin(double x) {
-  if (!(std::abs(x) <= kAsinPolynomialLimit)) return std::asin(x);
+inline double fast_asin_with_square(double x, double t) {
+  if (!(t <= kAsinPolynomialLimit * kAsinPolynomialLimit)) return std::asin(x);
   constexpr double c0 = 1.0;
   constexpr double c1 = 0.1666666666666608;
   constexpr double c2 = 0.07500000000133217;
@@ -97,7 +101,6 @@ inline double fast_asin(double x) {
   constexpr double c10 = 0.02005797680886287;
   constexpr double c11 = -0.01727367701250652;
   constexpr double c12 = 0.03275172511579212;
-  const double t = x * x;
   const double t2 = t * t;
   const double t4 = t2 * t2;
   const double t8 = t4 * t4;
@@ -115,6 +118,10 @@ inline double fast_asin(double x) {
   const double p0_7 = p0_3 + p4_7 * t4;
   return x * (p0_7 + p8_12 * t8);
 }
+
+/// asin(x) for x in [-1, 1]: fast_asin_with_square(x, x^2). Odd in x exactly.
+[[gnu::always_inline]]
+inline double fast_asin(double x) { return fast_asin_with_square(x, x * x); }
 
 /// Largest |x| for which fast_exp() reduces and scales by itself (std::exp beyond).
 inline constexpr double kExpReductionLimit = 700.0;

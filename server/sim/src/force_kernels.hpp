@@ -98,13 +98,18 @@ struct PropellerInflow {
 inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, double v_mps,
                                         double r_radps) {
   PropellerInflow in;
-  in.speed_mps = std::sqrt(u_mps * u_mps + v_mps * v_mps);
+  const double v2 = v_mps * v_mps;
+  const double speed2 = u_mps * u_mps + v2;
+  in.speed_mps = std::sqrt(speed2);
   if (in.speed_mps < kInflowRestSpeed_mps) {
     in.u_P_mps = u_mps * (1.0 - params.propeller.w_P0);
     return in;
   }
   in.inv_speed_spm = 1.0 / in.speed_mps;
-  in.beta_rad = fast_asin(std::clamp(-v_mps * in.inv_speed_spm, -1.0, 1.0));
+  // the drift angle's sine, and its square from a division of its own (v^2 <= u^2 + v^2, so at
+  // most 1), which the arcsine's polynomial takes while the square root is still running
+  in.beta_rad = fast_asin_with_square(std::clamp(-v_mps * in.inv_speed_spm, -1.0, 1.0),
+                                      v2 / speed2);
   in.r_radps = r_radps;
   if (u_mps <= 0.0) {
     // astern: the hull wake does not reach the propeller
