@@ -21,8 +21,9 @@ double move_towards(double value, double target, double max_change) {
 // (the stages rewrite one state in place instead of copying whole states)
 // (the anchor and the heave, pitch and roll only with `extras`: without, their rates are zero
 // at every stage and their values stay those of `base`, which `s` already holds)
-void set_continuous(ShipState& s, const ShipState& base, const StateDot& k, double h,
-                    bool extras) {
+[[gnu::always_inline]]
+inline void set_continuous(ShipState& s, const ShipState& base, const StateDot& k, double h,
+                           bool extras) {
   s.north_m = base.north_m + h * k.north_mps;
   s.east_m = base.east_m + h * k.east_mps;
   s.psi_rad = base.psi_rad + h * k.psi_radps;
@@ -44,7 +45,9 @@ void set_continuous(ShipState& s, const ShipState& base, const StateDot& k, doub
 }
 
 // actuator positions at fraction c of the step, linear between the start and the end
-void interpolate_actuators(ShipState& s, const ShipState& start, const ShipState& end, double c) {
+[[gnu::always_inline]]
+inline void interpolate_actuators(ShipState& s, const ShipState& start, const ShipState& end,
+                                 double c) {
   s.delta_rad = start.delta_rad + c * (end.delta_rad - start.delta_rad);
   s.n_rps = start.n_rps + c * (end.n_rps - start.n_rps);
   s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
@@ -54,8 +57,9 @@ void interpolate_actuators(ShipState& s, const ShipState& start, const ShipState
 }
 
 // the RK4 weighted sum (a + d) / 6 + (b + c) 2/6 of the stage derivatives
-StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c, const StateDot& d,
-                 bool extras) {
+[[gnu::always_inline]]
+inline StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c,
+                        const StateDot& d, bool extras) {
   constexpr double w1 = 1.0 / 6.0;
   constexpr double w2 = 2.0 / 6.0;
   const auto sum = [](double x1, double x2, double x3, double x4) {
@@ -114,7 +118,7 @@ class RudderTrig {
  public:
   explicit RudderTrig(double delta_rad)
       : angle_rad_(delta_rad), trig_(detail::sin_cos_rudder(delta_rad)) {}
-  const detail::SinCos& at(double delta_rad) {
+  [[gnu::always_inline]] const detail::SinCos& at(double delta_rad) {
     if (delta_rad != angle_rad_) {
       angle_rad_ = delta_rad;
       trig_ = detail::sin_cos_rudder(delta_rad);
@@ -208,6 +212,7 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   WavePhases start_phases;
   WavePhases stage_phases;
   if (in_waves) wave_phases(*waves, start.north_m, start.east_m, env.time_s, start_phases);
+  // always inline, as the stage helpers above: one body for the whole step
   const auto derivatives_at = [&](const EnvSample& e) __attribute__((always_inline)) {
     const detail::SinCos heading = detail::rotate(start_heading, state.psi_rad - start.psi_rad);
     const WavePhases* phases = nullptr;
