@@ -106,7 +106,13 @@ describe('radar PPI in chromium', () => {
         cpa_m: 1860, tcpa_s: 0, cpa_alarm: false, past: [{ north_m: 50, east_m: 1860 }] }] };
     peer.radar.send(JSON.stringify({ v: 1, type: 'radar', seq: 1, tick: 500, data: scan }));
     await page.waitForFunction(() => document.querySelector('#panel-radar .radar-tracks li')?.textContent.includes('4 tracking'));
-    const ring = await page.evaluate(([x, y]) => [...document.getElementById('radar-overlay').getContext('2d').getImageData(x, y - 7, 1, 1).data], [kEchoPx.x, kEchoPx.y]);
+    // the overlay draws the symbol on the next animation frame (see the exclusion area below)
+    const ring_at = [kEchoPx.x, kEchoPx.y - 7];
+    await page.waitForFunction(([x, y]) => {
+      const p = document.getElementById('radar-overlay').getContext('2d').getImageData(x, y, 1, 1).data;
+      return p[3] > 0 && p[1] > 100;
+    }, ring_at, { timeout: 10000 }).catch(() => {});
+    const ring = await page.evaluate(([x, y]) => [...document.getElementById('radar-overlay').getContext('2d').getImageData(x, y, 1, 1).data], ring_at);
     assert.ok(ring[3] > 0 && ring[1] > 100, `ARPA symbol ring ${ring}`);
     await page.evaluate(() => { const s = document.querySelector('#panel-radar input[data-control=gain_pct]'); s.value = '80'; s.dispatchEvent(new Event('change')); });
     await page.selectOption('#panel-radar select:nth-of-type(1)', '1.5');
