@@ -84,9 +84,9 @@ StepEnvironment compute_step_environment(const ShipParams& params, const EnvSamp
   return e;
 }
 
-// A step environment computed on this thread, with the exact inputs it came from: the ship's
-// parameters (object and revision) and the environment sample without its time and waves.
-struct StepEnvironmentMemo {
+// The exact inputs of a step environment: the ship's parameters (object and revision) and the
+// environment sample without its time and waves.
+struct StepEnvironmentKey {
   const ShipParams* params = nullptr;
   std::uint64_t revision = 0;
   double wind_speed_mps = 0.0;
@@ -96,38 +96,37 @@ struct StepEnvironmentMemo {
   double depth_m = 0.0;
   double water_density_kgpm3 = 0.0;
   double air_density_kgpm3 = 0.0;
+  bool operator==(const StepEnvironmentKey&) const = default;
+};
+
+// A step environment computed on this thread, with the inputs it came from.
+struct StepEnvironmentMemo {
+  StepEnvironmentKey key;
   StepEnvironment env;
 };
 
 // memo slots per thread, chosen by the parameters' revision (several ships on one thread)
 constexpr std::size_t kStepEnvironmentMemos = 16;
 
-bool same_inputs(const StepEnvironmentMemo& m, const ShipParams& params, const EnvSample& env) {
-  return m.params == &params && m.revision == params.derived.revision &&
-         m.wind_speed_mps == env.wind_speed_mps && m.wind_from_rad == env.wind_from_rad &&
-         m.current_speed_mps == env.current_speed_mps &&
-         m.current_set_rad == env.current_set_rad && m.depth_m == env.depth_m &&
-         m.water_density_kgpm3 == env.water_density_kgpm3 &&
-         m.air_density_kgpm3 == env.air_density_kgpm3;
-}
-
 }  // namespace
 
 const StepEnvironment& step_environment(const ShipParams& params, const EnvSample& env) {
   // a ship's surroundings seldom change between steps: a hit returns the very same values
   thread_local std::array<StepEnvironmentMemo, kStepEnvironmentMemos> memos;
+  const StepEnvironmentKey key{&params,
+                               params.derived.revision,
+                               env.wind_speed_mps,
+                               env.wind_from_rad,
+                               env.current_speed_mps,
+                               env.current_set_rad,
+                               env.depth_m,
+                               env.water_density_kgpm3,
+                               env.air_density_kgpm3};
   StepEnvironmentMemo& m = memos[params.derived.revision % kStepEnvironmentMemos];
-  if (!same_inputs(m, params, env)) {
+  if (!(m.key == key)) {
+    m.key = key;
     // parameters never finalised (revision 0) are never found again
-    m.params = params.derived.revision != 0 ? &params : nullptr;
-    m.revision = params.derived.revision;
-    m.wind_speed_mps = env.wind_speed_mps;
-    m.wind_from_rad = env.wind_from_rad;
-    m.current_speed_mps = env.current_speed_mps;
-    m.current_set_rad = env.current_set_rad;
-    m.depth_m = env.depth_m;
-    m.water_density_kgpm3 = env.water_density_kgpm3;
-    m.air_density_kgpm3 = env.air_density_kgpm3;
+    if (key.revision == 0) m.key.params = nullptr;
     m.env = compute_step_environment(params, env);
   }
   return m.env;
