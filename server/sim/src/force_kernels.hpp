@@ -41,6 +41,7 @@ struct ForceConstants {
   HullCoefficients hull;            ///< dimensional hull derivatives
   double rho_D2_kgpm = 0.0;         ///< rho D_P^2 [kg/m]: thrust = rho D^2 (K_T n^2 D^2)
   double wash_per_N_m2ps2 = 0.0;    ///< 8 / (pi D_P^2 rho): jet speed^2 per newton of thrust
+  double wash_per_load = 0.0;       ///< rho D^2 times wash_per_N (8 / pi): per K_T n^2 D^2 [-]
   double rudder_X_kgpm = 0.0;       ///< -(1 - t_R) 0.5 rho A_R f_alpha [kg/m]
   double rudder_Y_kgpm = 0.0;       ///< -(1 + a_H) 0.5 rho A_R f_alpha [kg/m]
   double rudder_N_kg = 0.0;         ///< -(x_R + a_H x_H) 0.5 rho A_R f_alpha [kg]
@@ -76,6 +77,7 @@ inline ForceConstants force_constants(const ShipParams& params, const ShallowWat
   const DerivedShipConstants& d = params.derived;
   c.rho_D2_kgpm = rho_kgpm3 * d.propeller_D2_m2;
   c.wash_per_N_m2ps2 = d.wash_factor_m2 / rho_kgpm3;
+  c.wash_per_load = c.rho_D2_kgpm * c.wash_per_N_m2ps2;
   const double lift = rho_kgpm3 * d.rudder_half_area_f_alpha_m2;
   c.rudder_X_kgpm = -(1.0 - params.rudder.t_R) * lift;
   c.rudder_Y_kgpm = -(1.0 + params.rudder.a_H) * lift;
@@ -90,6 +92,7 @@ struct PropellerInflow {
   double beta_rad = 0.0;     ///< drift angle at midship, asin(-v/U) [rad] (0 at rest)
   double r_radps = 0.0;      ///< yaw rate [rad/s] (0 at rest, where r' is taken as zero)
   double u_P_mps = 0.0;      ///< axial inflow to the propeller (1 - w_P) u [m/s]
+  double wake_factor = 0.0;  ///< 1 - w_P [-] (1 astern)
 };
 
 /// Drift angle and the effective wake (MMG eq. 16, either wake model; no wake when moving
@@ -102,7 +105,8 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
   const double speed2 = u_mps * u_mps + v2;
   in.speed_mps = std::sqrt(speed2);
   if (in.speed_mps < kInflowRestSpeed_mps) {
-    in.u_P_mps = u_mps * (1.0 - params.propeller.w_P0);
+    in.wake_factor = 1.0 - params.propeller.w_P0;
+    in.u_P_mps = u_mps * in.wake_factor;
     return in;
   }
   in.inv_speed_spm = 1.0 / in.speed_mps;
@@ -113,6 +117,7 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
   in.r_radps = r_radps;
   if (u_mps <= 0.0) {
     // astern: the hull wake does not reach the propeller
+    in.wake_factor = 1.0;
     in.u_P_mps = u_mps;
     return in;
   }
@@ -122,11 +127,32 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
   if (p.wake_model == WakeModel::exponential) {
     one_minus_w = 1.0 - p.w_P0 * fast_exp(-4.0 * beta_P * beta_P);
   } else if (p.C_1 > 0.0) {
+    // (1 - w_P0) (1 + (1 - e) (C_2 - 1)) as (1 - w_P0) C_2 - (1 - w_P0) (C_2 - 1) e: both
+    // factors are ready before the exponential e, which then waits for one product only
     const double C_2 = beta_P > 0.0 ? p.C_2_plus : p.C_2_minus;
-    one_minus_w *= 1.0 + (1.0 - fast_exp(-p.C_1 * std::abs(beta_P))) * (C_2 - 1.0);
+    const double full = one_minus_w * C_2;
+    const double lost = one_minus_w * (C_2 - 1.0);
+    one_minus_w = full - lost * fast_exp(-p.C_1 * std::abs(beta_P));
   }
+  in.wake_factor = one_minus_w;
   in.u_P_mps = one_minus_w * u_mps;
   return in;
+}
+
+/// K_T n^2 D^2 = a_0 + a_1 u_P + k_2 u_P^2: a_0 and a_1 from the shaft speed and pitch.
+struct ThrustPolynomial {
+  double a_0 = 0.0;  ///< [m^2/s^2]
+  double a_1 = 0.0;  ///< [m/s]
+};
+
+/// The ThrustPolynomial at shaft speed n_rps and pitch ratio P/D (astern: K_T,astern =
+/// kt_astern_0 - kt_astern_1 J, thrust reversed).
+[[gnu::always_inline]]
+inline ThrustPolynomial thrust_polynomial(const PropellerParams& p, double n_rps,
+                                          double pitch_ratio) {
+  const double nD = n_rps * p.diameter_m;
+  if (n_rps >= 0.0) return {p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD, p.k_1 * nD};
+  return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
 }
 
 /// Thrust [N] for a given inflow, shaft speed and pitch ratio: rho D^2 (K_T n^2 D^2) multiplied
@@ -135,37 +161,41 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
 inline double thrust_from_inflow(const ShipParams& params, const ForceConstants& c,
                                  double u_P_mps, double n_rps, double pitch_ratio) {
   const PropellerParams& p = params.propeller;
-  const double nD = n_rps * p.diameter_m;
-  // K_T n^2 D^2 = a_0 + a_1 u_P + k_2 u_P^2, a_0 and a_1 from the shaft speed and pitch
-  double a_0 = 0.0;
-  double a_1 = 0.0;
-  if (n_rps >= 0.0) {
-    a_0 = p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD;
-    a_1 = p.k_1 * nD;
-  } else {
-    // astern: K_T,astern = kt_astern_0 - kt_astern_1 J, thrust reversed
-    a_0 = -p.kt_astern_0 * nD * nD;
-    a_1 = p.kt_astern_1 * nD;
-  }
-  return c.rho_D2_kgpm * (a_0 + u_P_mps * (a_1 + p.k_2 * u_P_mps));
+  const ThrustPolynomial k = thrust_polynomial(p, n_rps, pitch_ratio);
+  return c.rho_D2_kgpm * (k.a_0 + u_P_mps * (k.a_1 + p.k_2 * u_P_mps));
 }
 
-/// Rudder wrench (MMG eq. 27-35) for a given inflow, rudder angle (its sin_cos_rudder()) and
-/// thrust. u_R^2 = epsilon^2 |eta wash|wash| + (1 - eta) u_P|u_P|| enters U_R directly, so the
-/// two square roots of u_R and U_R do not wait on each other.
+/// The propeller jet's speed squared u_P^2 + 8 T / (rho pi D^2) [m^2/s^2] (MMG eq. 29) for the
+/// ship's u_mps, the wake factor 1 - w_P and the shaft: the same as from thrust_from_inflow(),
+/// as a quadratic in the wake factor whose coefficients come from u alone. They are ready
+/// before the wake (which waits for the drift angle), so the jet waits for two products after
+/// it instead of the inflow, the thrust and the jet's sum in a row.
+[[gnu::always_inline]]
+inline double jet_speed_squared(const ShipParams& params, const ForceConstants& c, double u_mps,
+                                double wake_factor, double n_rps, double pitch_ratio) {
+  const PropellerParams& p = params.propeller;
+  const ThrustPolynomial k = thrust_polynomial(p, n_rps, pitch_ratio);
+  // u_P^2 + w (a_0 + a_1 W u + k_2 W^2 u^2) = (1 + w k_2) u^2 W^2 + w a_1 u W + w a_0
+  const double quadratic = (1.0 + c.wash_per_load * p.k_2) * u_mps * u_mps;
+  const double linear = c.wash_per_load * k.a_1 * u_mps;
+  const double constant = c.wash_per_load * k.a_0;
+  return quadratic * (wake_factor * wake_factor) + (linear * wake_factor + constant);
+}
+
+/// Rudder wrench (MMG eq. 27-35) for a given inflow, rudder angle (its sin_cos_rudder()),
+/// thrust and the jet's speed squared (jet_speed_squared(), or u_P^2 + wash_per_N thrust).
+/// u_R^2 = epsilon^2 |eta wash|wash| + (1 - eta) u_P|u_P|| enters U_R directly, so the two
+/// square roots of u_R and U_R do not wait on each other.
 [[gnu::always_inline]]
 inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants& c,
                                  const PropellerInflow& in, const SinCos& delta,
-                                 double thrust_N) {
+                                 double thrust_N, double jet_squared_m2ps2) {
   const RudderParams& R = params.rudder;
   const double u_P = in.u_P_mps;
   // propeller wash from the thrust loading (MMG eq. 29,
-  // with 8 K_T/(pi J^2) = 8T/(rho pi D^2 u_P^2))
+  // with 8 K_T/(pi J^2) = 8T/(rho pi D^2 u_P^2)): (1 - kappa) u_P + kappa jet
   double wash = u_P;
-  if (thrust_N > 0.0) {
-    const double jet = std::sqrt(u_P * u_P + c.wash_per_N_m2ps2 * thrust_N);
-    wash = u_P + R.kappa * (jet - u_P);
-  }
+  if (thrust_N > 0.0) wash = (1.0 - R.kappa) * u_P + R.kappa * std::sqrt(jet_squared_m2ps2);
   const double signed_square = R.eta * wash * std::abs(wash) + (1.0 - R.eta) * u_P * std::abs(u_P);
   const double square = std::abs(signed_square);
   const double u_R = R.epsilon * std::copysign(std::sqrt(square), signed_square);

@@ -145,7 +145,9 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
       thrust_from_inflow(params, k, inflow.u_P_mps, state.n_rps, state.pitch_ratio);
   Wrench f = hull_wrench(params, k.hull, u, v, r, inflow.speed_mps, inflow.inv_speed_spm) +
              propeller_wrench(params, thrust) +
-             rudder_from_inflow(params, k, inflow, rudder, thrust);
+             rudder_from_inflow(params, k, inflow, rudder, thrust,
+                                jet_speed_squared(params, k, u, inflow.wake_factor, state.n_rps,
+                                                  state.pitch_ratio));
   // everything else, skipped cheaply where the ship or the controls have none of it
   if (step_env.wind) {
     f = f + wind_force_with_heading(env, step_env, cos_psi, sin_psi, u + current_u,

@@ -20,7 +20,8 @@ Wrench rudder_force(const ShipParams& params, double u_mps, double v_mps, double
   const detail::PropellerInflow in = detail::propeller_inflow(params, u_mps, v_mps, r_radps);
   const detail::ForceConstants c =
       detail::force_constants(params, ShallowWaterFactors{}, rho_kgpm3);
-  return detail::rudder_from_inflow(params, c, in, detail::sin_cos_rudder(delta_rad), thrust_N);
+  return detail::rudder_from_inflow(params, c, in, detail::sin_cos_rudder(delta_rad), thrust_N,
+                                    in.u_P_mps * in.u_P_mps + c.wash_per_N_m2ps2 * thrust_N);
 }
 
 }  // namespace lastmile::sim
