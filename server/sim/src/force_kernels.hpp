@@ -155,26 +155,24 @@ inline ThrustPolynomial thrust_polynomial(const PropellerParams& p, double n_rps
   return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
 }
 
-/// Thrust [N] for a given inflow, shaft speed and pitch ratio: rho D^2 (K_T n^2 D^2) multiplied
-/// out, so that n -> 0 stays finite (the k_2 u_P^2 term is a locked propeller's drag).
+/// Thrust [N] for a given inflow and the shaft's thrust_polynomial(): rho D^2 (K_T n^2 D^2)
+/// multiplied out, so that n -> 0 stays finite (the k_2 u_P^2 term is a locked propeller's drag).
 [[gnu::always_inline]]
 inline double thrust_from_inflow(const ShipParams& params, const ForceConstants& c,
-                                 double u_P_mps, double n_rps, double pitch_ratio) {
-  const PropellerParams& p = params.propeller;
-  const ThrustPolynomial k = thrust_polynomial(p, n_rps, pitch_ratio);
-  return c.rho_D2_kgpm * (k.a_0 + u_P_mps * (k.a_1 + p.k_2 * u_P_mps));
+                                 double u_P_mps, const ThrustPolynomial& k) {
+  return c.rho_D2_kgpm * (k.a_0 + u_P_mps * (k.a_1 + params.propeller.k_2 * u_P_mps));
 }
 
 /// The propeller jet's speed squared u_P^2 + 8 T / (rho pi D^2) [m^2/s^2] (MMG eq. 29) for the
-/// ship's u_mps, the wake factor 1 - w_P and the shaft: the same as from thrust_from_inflow(),
+/// ship's u_mps, the wake factor 1 - w_P and the shaft's thrust_polynomial(): the same as from
+/// thrust_from_inflow(),
 /// as a quadratic in the wake factor whose coefficients come from u alone. They are ready
 /// before the wake (which waits for the drift angle), so the jet waits for two products after
 /// it instead of the inflow, the thrust and the jet's sum in a row.
 [[gnu::always_inline]]
 inline double jet_speed_squared(const ShipParams& params, const ForceConstants& c, double u_mps,
-                                double wake_factor, double n_rps, double pitch_ratio) {
+                                double wake_factor, const ThrustPolynomial& k) {
   const PropellerParams& p = params.propeller;
-  const ThrustPolynomial k = thrust_polynomial(p, n_rps, pitch_ratio);
   // u_P^2 + w (a_0 + a_1 W u + k_2 W^2 u^2) = (1 + w k_2) u^2 W^2 + w a_1 u W + w a_0
   const double quadratic = (1.0 + c.wash_per_load * p.k_2) * u_mps * u_mps;
   const double linear = c.wash_per_load * k.a_1 * u_mps;

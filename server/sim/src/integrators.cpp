@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "fast_math.hpp"
 #include "lastmile/core/angles.hpp"
@@ -199,16 +200,14 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   // depth, current and wind direction hold over the step: their factors once, not per stage
   const detail::StepEnvironment& step_env = detail::step_environment(params, env);
   // heave, pitch and roll move only in waves or while they decay; the anchor only when down
-  const SeakeepingState& sea = start.seakeeping;
-  const bool seakeeping = (env.wave_excitation != nullptr && env.wave_excitation->count > 0) ||
-                          sea.z_m != 0.0 || sea.w_mps != 0.0 || sea.phi_rad != 0.0 ||
-                          sea.p_radps != 0.0 || sea.theta_rad != 0.0 || sea.q_radps != 0.0;
+  const SeakeepingExcitation* waves = env.wave_excitation;
+  const std::size_t wave_terms = waves != nullptr ? waves->count : 0;
+  const bool seakeeping = !seakeeping_at_rest(wave_terms, start.seakeeping);
   const bool extras = seakeeping || start.anchor_deployed;
   RudderTrig rudder(state.delta_rad);
   // wave phases: those of the step's start, moved on to each later stage's place and time by
   // angle addition (one sine and cosine per wave component and step)
-  const SeakeepingExcitation* waves = env.wave_excitation;
-  const bool in_waves = seakeeping && waves != nullptr && waves->count > 0;
+  const bool in_waves = wave_terms > 0;
   WavePhases start_phases;
   WavePhases stage_phases;
   if (in_waves) wave_phases(*waves, start.north_m, start.east_m, env.time_s, start_phases);
@@ -218,7 +217,8 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
     const WavePhases* phases = nullptr;
     if (in_waves) {
       phases = &start_phases;
-      if (e.time_s != env.time_s) {
+      // every stage after the first gets its own sample (env_mid, env_end), at its own place
+      if (&e != &env) {
         advance_wave_phases(*waves, start_phases, state.north_m - start.north_m,
                             state.east_m - start.east_m, e.time_s - env.time_s, stage_phases);
         phases = &stage_phases;

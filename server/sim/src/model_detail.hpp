@@ -100,20 +100,14 @@ inline Wrench wind_force_with_heading(const EnvSample& env, const StepEnvironmen
 AnchorPull anchor_pull(const ShipParams& params, const ShipState& state, double depth_m,
                        double cos_psi, double sin_psi);
 
-/// seakeeping_derivatives(), except at rest in calm water, where every rate is exactly zero (as
-/// that function finds too): the call is skipped here, where it would cost more than the test.
-/// With `phases` (those of the state's place and time) the terms' phases are not computed again.
+/// seakeeping_derivatives() of the state: at `phases`, those of its place and time, where given
+/// (the integrator's stages in waves), else from its place and time.
 [[gnu::always_inline]]
 inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
                                         const ShipState& state, double time_s,
                                         const WavePhases* phases) {
-  const SeakeepingState& w = state.seakeeping;
-  if (waves.count == 0 && w.z_m == 0.0 && w.w_mps == 0.0 && w.phi_rad == 0.0 &&
-      w.p_radps == 0.0 && w.theta_rad == 0.0 && w.q_radps == 0.0) {
-    return {};
-  }
-  if (phases != nullptr) return seakeeping_derivatives(waves, w, *phases);
-  return seakeeping_derivatives(waves, w, state.north_m, state.east_m, time_s);
+  if (phases != nullptr) return seakeeping_derivatives(waves, state.seakeeping, *phases);
+  return seakeeping_derivatives(waves, state.seakeeping, state.north_m, state.east_m, time_s);
 }
 
 /// derivatives() with the heading's cosine and sine, sin_cos_rudder() of the rudder angle and
@@ -141,13 +135,13 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
   // hydrodynamic forces on the through-water motion
   const ForceConstants& k = step_env.forces;
   const PropellerInflow inflow = propeller_inflow(params, u, v, r);
-  const double thrust =
-      thrust_from_inflow(params, k, inflow.u_P_mps, state.n_rps, state.pitch_ratio);
+  const ThrustPolynomial shaft = thrust_polynomial(params.propeller, state.n_rps,
+                                                   state.pitch_ratio);
+  const double thrust = thrust_from_inflow(params, k, inflow.u_P_mps, shaft);
   Wrench f = hull_wrench(params, k.hull, u, v, r, inflow.speed_mps, inflow.inv_speed_spm) +
              propeller_wrench(params, thrust) +
              rudder_from_inflow(params, k, inflow, rudder, thrust,
-                                jet_speed_squared(params, k, u, inflow.wake_factor, state.n_rps,
-                                                  state.pitch_ratio));
+                                jet_speed_squared(params, k, u, inflow.wake_factor, shaft));
   // everything else, skipped cheaply where the ship or the controls have none of it
   if (step_env.wind) {
     f = f + wind_force_with_heading(env, step_env, cos_psi, sin_psi, u + current_u,

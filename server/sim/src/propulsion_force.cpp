@@ -8,7 +8,9 @@ double propeller_thrust(const ShipParams& params, double u_mps, double v_mps, do
   const detail::PropellerInflow in = detail::propeller_inflow(params, u_mps, v_mps, r_radps);
   const detail::ForceConstants c =
       detail::force_constants(params, ShallowWaterFactors{}, rho_kgpm3);
-  return detail::thrust_from_inflow(params, c, in.u_P_mps, n_rps, pitch_ratio);
+  const detail::ThrustPolynomial shaft =
+      detail::thrust_polynomial(params.propeller, n_rps, pitch_ratio);
+  return detail::thrust_from_inflow(params, c, in.u_P_mps, shaft);
 }
 
 Wrench propeller_force(const ShipParams& params, double thrust_N) {

@@ -170,43 +170,6 @@ ComponentResponse component_response(const SeakeepingParams& params, const WaveC
                             heading_rad, wave.from_rad);
 }
 
-// the oscillators and model constants of one set of parameters, which depend on nothing else
-struct ParamsConstants {
-  SeakeepingParams params;
-  SeakeepingOscillator heave;
-  SeakeepingOscillator pitch;
-  SeakeepingOscillator roll;
-  ModelConstants model;
-  bool valid = false;
-};
-
-bool same_params(const SeakeepingParams& a, const SeakeepingParams& b) {
-  return a.length_m == b.length_m && a.breadth_m == b.breadth_m && a.draught_m == b.draught_m &&
-         a.block_coefficient == b.block_coefficient && a.displacement_m3 == b.displacement_m3 &&
-         a.water_density_kgpm3 == b.water_density_kgpm3 &&
-         a.gm_transverse_m == b.gm_transverse_m &&
-         a.roll_natural_period_s == b.roll_natural_period_s &&
-         a.roll_viscous_damping_ratio == b.roll_viscous_damping_ratio &&
-         a.roll_excitation == b.roll_excitation;
-}
-
-// The ParamsConstants of `params`. An excitation is rebuilt whenever the ship's speed or heading
-// has moved on (every few steps in a turn), and its oscillators cost more than one wave
-// component: the last ones computed on this thread are kept with a copy of the parameters they
-// came from, so that a hit gives the very same values.
-const ParamsConstants& params_constants(const SeakeepingParams& params) {
-  thread_local ParamsConstants memo;
-  if (!memo.valid || !same_params(memo.params, params)) {
-    memo.params = params;
-    memo.heave = heave_oscillator(params);
-    memo.pitch = pitch_oscillator(params);
-    memo.roll = roll_oscillator(params);
-    memo.model = model_constants(params);
-    memo.valid = true;
-  }
-  return memo;
-}
-
 // forcing (cos, sin coefficients) that gives `response` through the constant oscillator
 void equivalent_forcing(const Complex& response, const SeakeepingOscillator& oscillator,
                         double amplitude_m, double encounter_radps, double& cos_coef,
@@ -303,10 +266,9 @@ SeakeepingExcitation seakeeping_excitation(const SeakeepingParams& params, const
 
 void build_seakeeping_excitation(SeakeepingExcitation& out, const SeakeepingParams& params,
                                  const WaveField& waves, double speed_mps, double heading_rad) {
-  const ParamsConstants& fixed = params_constants(params);
-  out.heave = fixed.heave;
-  out.pitch = fixed.pitch;
-  out.roll = fixed.roll;
+  out.heave = heave_oscillator(params);
+  out.pitch = pitch_oscillator(params);
+  out.roll = roll_oscillator(params);
   out.speed_mps = speed_mps;
   out.heading_rad = heading_rad;
   // terms a larger sea left beyond the new count are cleared: `out` equals what
@@ -314,7 +276,7 @@ void build_seakeeping_excitation(SeakeepingExcitation& out, const SeakeepingPara
   const std::size_t count = std::min(waves.count, kMaxWaveComponents);
   for (std::size_t i = count; i < out.count; ++i) out.terms[i] = {};
   out.count = count;
-  const ModelConstants& constants = fixed.model;
+  const ModelConstants constants = model_constants(params);
   for (std::size_t i = 0; i < out.count; ++i) {
     const WaveComponent& c = waves.components[i];
     const ComponentResponse r = component_response(params, constants, c.frequency_radps, speed_mps,
@@ -349,10 +311,7 @@ SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
                                        const SeakeepingState& state, double north_m, double east_m,
                                        double time_s) {
   // at rest in calm water every rate is exactly zero: skip the oscillators
-  if (excitation.count == 0 && state.z_m == 0.0 && state.w_mps == 0.0 && state.phi_rad == 0.0 &&
-      state.p_radps == 0.0 && state.theta_rad == 0.0 && state.q_radps == 0.0) {
-    return {};
-  }
+  if (seakeeping_at_rest(excitation.count, state)) return {};
   WavePhases phases;
   wave_phases(excitation, north_m, east_m, time_s, phases);
   return seakeeping_derivatives(excitation, state, phases);

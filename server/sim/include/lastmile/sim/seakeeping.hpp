@@ -100,6 +100,14 @@ struct SeakeepingState {
   double q_radps = 0.0;
 };
 
+/// True where every rate of seakeeping_derivatives() is exactly zero: no wave terms
+/// (`wave_terms` == 0) and the ship at rest in the water (all of `state` zero). Callers skip the
+/// oscillators there, where they would cost more than this test.
+inline bool seakeeping_at_rest(std::size_t wave_terms, const SeakeepingState& state) {
+  return wave_terms == 0 && state.z_m == 0.0 && state.w_mps == 0.0 && state.phi_rad == 0.0 &&
+         state.p_radps == 0.0 && state.theta_rad == 0.0 && state.q_radps == 0.0;
+}
+
 /// One oscillator x'' = omega_n^2 (f - x) - 2 zeta omega_n x' of the time-domain model.
 struct SeakeepingOscillator {
   /// Undamped natural frequency omega_n [rad/s].
