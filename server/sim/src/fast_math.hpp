@@ -167,4 +167,45 @@ inline double fast_exp(double x) {
   return exp_r * std::bit_cast<double>(biased << 52);
 }
 
+/// Largest z for which fast_exp_minus() uses its polynomial (fast_exp() beyond).
+inline constexpr double kExpMinusPolynomialLimit = 2.0;
+/// Largest relative difference between fast_exp_minus(z) and std::exp(-z) for z >= 0 (checked
+/// in the tests; about three units in the last place near z = 2).
+inline constexpr double kExpMinusMaxRelativeError = 8e-16;
+
+/// exp(-z) for z >= 0 (the propeller wake's exponentials, whose arguments are mostly small):
+/// for z <= kExpMinusPolynomialLimit the degree-15 Chebyshev approximation of exp(-1 - y) on
+/// y = z - 1 in [-1, 1] (coefficients derived for this project from that definition) in
+/// Estrin's scheme, with no range reduction, so that it waits for fewer operations in a row
+/// than fast_exp(); fast_exp(-z) beyond and for NaN.
+[[gnu::always_inline]]
+inline double fast_exp_minus(double z) {
+  if (!(z <= kExpMinusPolynomialLimit)) return fast_exp(-z);
+  constexpr double c0 = 0.36787944117144233;
+  constexpr double c1 = -0.36787944117144233;
+  constexpr double c2 = 0.18393972058572122;
+  constexpr double c3 = -0.06131324019524039;
+  constexpr double c4 = 0.015328310048808635;
+  constexpr double c5 = -0.0030656620097619337;
+  constexpr double c6 = 0.0005109436683053555;
+  constexpr double c7 = -7.299195261406789e-05;
+  constexpr double c8 = 9.123994030784062e-06;
+  constexpr double c9 = -1.0137771169344401e-06;
+  constexpr double c10 = 1.0137780979040254e-07;
+  constexpr double c11 = -9.216161380571426e-09;
+  constexpr double c12 = 7.678974974218884e-10;
+  constexpr double c13 = -5.90711356198195e-11;
+  constexpr double c14 = 4.290730862162969e-12;
+  constexpr double c15 = -2.8548939764408095e-13;
+  const double y = z - 1.0;
+  const double y2 = y * y;
+  const double y4 = y2 * y2;
+  const double y8 = y4 * y4;
+  const double p0_3 = (c0 + c1 * y) + (c2 + c3 * y) * y2;
+  const double p4_7 = (c4 + c5 * y) + (c6 + c7 * y) * y2;
+  const double p8_11 = (c8 + c9 * y) + (c10 + c11 * y) * y2;
+  const double p12_15 = (c12 + c13 * y) + (c14 + c15 * y) * y2;
+  return (p0_3 + p4_7 * y4) + (p8_11 + p12_15 * y4) * y8;
+}
+
 }  // namespace lastmile::sim::detail

@@ -109,7 +109,8 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
     in.u_P_mps = u_mps * in.wake_factor;
     return in;
   }
-  in.inv_speed_spm = 1.0 / in.speed_mps;
+  // 1 / U as U / U^2: the division runs beside the square root instead of after it
+  in.inv_speed_spm = in.speed_mps * (1.0 / speed2);
   // the drift angle's sine, and its square from a division of its own (v^2 <= u^2 + v^2, so at
   // most 1), which the arcsine's polynomial takes while the square root is still running
   in.beta_rad = fast_asin_with_square(std::clamp(-v_mps * in.inv_speed_spm, -1.0, 1.0),
@@ -125,14 +126,14 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
   const double beta_P = in.beta_rad - params.derived.x_P_m * r_radps * in.inv_speed_spm;
   double one_minus_w = 1.0 - p.w_P0;
   if (p.wake_model == WakeModel::exponential) {
-    one_minus_w = 1.0 - p.w_P0 * fast_exp(-4.0 * beta_P * beta_P);
+    one_minus_w = 1.0 - p.w_P0 * fast_exp_minus(4.0 * beta_P * beta_P);
   } else if (p.C_1 > 0.0) {
     // (1 - w_P0) (1 + (1 - e) (C_2 - 1)) as (1 - w_P0) C_2 - (1 - w_P0) (C_2 - 1) e: both
     // factors are ready before the exponential e, which then waits for one product only
     const double C_2 = beta_P > 0.0 ? p.C_2_plus : p.C_2_minus;
     const double full = one_minus_w * C_2;
     const double lost = one_minus_w * (C_2 - 1.0);
-    one_minus_w = full - lost * fast_exp(-p.C_1 * std::abs(beta_P));
+    one_minus_w = full - lost * fast_exp_minus(p.C_1 * std::abs(beta_P));
   }
   in.wake_factor = one_minus_w;
   in.u_P_mps = one_minus_w * u_mps;
@@ -180,14 +181,16 @@ inline double jet_speed_squared(const ShipParams& params, const ForceConstants& 
   return quadratic * (wake_factor * wake_factor) + (linear * wake_factor + constant);
 }
 
-/// Rudder wrench (MMG eq. 27-35) for a given inflow, rudder angle (its sin_cos_rudder()),
-/// thrust and the jet's speed squared (jet_speed_squared(), or u_P^2 + wash_per_N thrust).
+/// The rudder's normal force F_N = 0.5 rho A_R f_alpha U_R^2 sin(alpha_R) (MMG eq. 27-35) over
+/// 0.5 rho A_R f_alpha: U_R (u_R sin(delta) - v_R cos(delta)), for a given inflow, rudder
+/// angle (its sin_cos_rudder()), thrust and the jet's speed squared (jet_speed_squared(), or
+/// u_P^2 + wash_per_N thrust). The rudder's wrench is this times the rudder_wrench_per_lift()
+/// of the angle: the stages add it after the rest (it comes last in the chain of a stage).
 /// u_R^2 = epsilon^2 |eta wash|wash| + (1 - eta) u_P|u_P|| enters U_R directly, so the two
 /// square roots of u_R and U_R do not wait on each other.
 [[gnu::always_inline]]
-inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants& c,
-                                 const PropellerInflow& in, const SinCos& delta,
-                                 double thrust_N, double jet_squared_m2ps2) {
+inline double rudder_lift(const ShipParams& params, const PropellerInflow& in,
+                          const SinCos& delta, double thrust_N, double jet_squared_m2ps2) {
   const RudderParams& R = params.rudder;
   const double u_P = in.u_P_mps;
   // propeller wash from the thrust loading (MMG eq. 29,
@@ -196,17 +199,32 @@ inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants&
   if (thrust_N > 0.0) wash = (1.0 - R.kappa) * u_P + R.kappa * std::sqrt(jet_squared_m2ps2);
   const double signed_square = R.eta * wash * std::abs(wash) + (1.0 - R.eta) * u_P * std::abs(u_P);
   const double square = std::abs(signed_square);
-  const double u_R = R.epsilon * std::copysign(std::sqrt(square), signed_square);
   // lateral inflow with flow straightening by the sign of beta_R = beta - l'_R r' (MMG eq. 30):
   // v_R = U gamma_R beta_R = gamma_R (U beta - l_R r)
   const double U_beta_R = in.speed_mps * in.beta_rad - R.l_R_dash * params.length_pp_m * in.r_radps;
   const double gamma_R = U_beta_R < 0.0 ? R.gamma_R_minus : R.gamma_R_plus;
   const double v_R = gamma_R * U_beta_R;
   const double U_R = std::sqrt(R.epsilon * R.epsilon * square + v_R * v_R);
-  // F_N = 0.5 rho A_R f_alpha U_R^2 sin(alpha_R), alpha_R = delta - atan(v_R/u_R) (eq. 27-28)
-  const double g = U_R * (u_R * delta.sin - v_R * delta.cos);
-  return {c.rudder_X_kgpm * g * delta.sin, c.rudder_Y_kgpm * g * delta.cos,
-          c.rudder_N_kg * g * delta.cos};
+  // U_R^2 sin(alpha_R), alpha_R = delta - atan(v_R/u_R) (eq. 27-28), with u_R = epsilon sqrt;
+  // epsilon sin(delta) and v_R cos(delta) are ready before the square root
+  const double root = std::copysign(std::sqrt(square), signed_square);
+  return U_R * (root * (R.epsilon * delta.sin) - v_R * delta.cos);
+}
+
+/// The rudder's wrench per unit of rudder_lift() at a rudder angle (its sin_cos_rudder()).
+[[gnu::always_inline]]
+inline Wrench rudder_wrench_per_lift(const ForceConstants& c, const SinCos& delta) {
+  return {c.rudder_X_kgpm * delta.sin, c.rudder_Y_kgpm * delta.cos, c.rudder_N_kg * delta.cos};
+}
+
+/// Rudder wrench (MMG eq. 27-35): rudder_lift() times rudder_wrench_per_lift().
+[[gnu::always_inline]]
+inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants& c,
+                                 const PropellerInflow& in, const SinCos& delta,
+                                 double thrust_N, double jet_squared_m2ps2) {
+  const double g = rudder_lift(params, in, delta, thrust_N, jet_squared_m2ps2);
+  const Wrench per = rudder_wrench_per_lift(c, delta);
+  return {per.X_N * g, per.Y_N * g, per.N_Nm * g};
 }
 
 /// Propeller wrench (thrust less deduction, side force) for a given thrust, as propeller_force().

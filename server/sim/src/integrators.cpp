@@ -113,23 +113,28 @@ StateDot heun_sum(const StateDot& a, const StateDot& b) {
   return s;
 }
 
-// sin_cos_rudder() of the stages' rudder angle, recomputed only when the angle changes (the
+// rudder_angle() of the stages' rudder angle, recomputed only when the angle changes (the
 // middle stages share theirs, and a steady rudder keeps its angle over whole steps)
 class RudderTrig {
  public:
-  explicit RudderTrig(double delta_rad)
-      : angle_rad_(delta_rad), trig_(detail::sin_cos_rudder(delta_rad)) {}
-  [[gnu::always_inline]] const detail::SinCos& at(double delta_rad) {
+  RudderTrig(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad)
+      : params_(params),
+        forces_(forces),
+        angle_rad_(delta_rad),
+        angle_(detail::rudder_angle(params, forces, delta_rad)) {}
+  [[gnu::always_inline]] const detail::RudderAngle& at(double delta_rad) {
     if (delta_rad != angle_rad_) {
       angle_rad_ = delta_rad;
-      trig_ = detail::sin_cos_rudder(delta_rad);
+      angle_ = detail::rudder_angle(params_, forces_, delta_rad);
     }
-    return trig_;
+    return angle_;
   }
 
  private:
+  const ShipParams& params_;
+  const detail::ForceConstants& forces_;
   double angle_rad_;
-  detail::SinCos trig_;
+  detail::RudderAngle angle_;
 };
 
 void advance_thruster(const TunnelThrusterParams& t, double& ratio, double order, double dt_s) {
@@ -204,7 +209,7 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   const std::size_t wave_terms = waves != nullptr ? waves->count : 0;
   const bool seakeeping = !seakeeping_at_rest(wave_terms, start.seakeeping);
   const bool extras = seakeeping || start.anchor_deployed;
-  RudderTrig rudder(state.delta_rad);
+  RudderTrig rudder(params, step_env.forces, state.delta_rad);
   // wave phases: those of the step's start, moved on to each later stage's place and time by
   // angle addition (one sine and cosine per wave component and step)
   const bool in_waves = wave_terms > 0;

@@ -110,6 +110,29 @@ inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
   return seakeeping_derivatives(waves, state.seakeeping, state.north_m, state.east_m, time_s);
 }
 
+/// The accelerations (du/dt, dv/dt, dr/dt in the fields X, Y, N) that the wrench f gives the
+/// hull with its added masses and x_G (MMG standard eq. 4 without the velocity terms).
+[[gnu::always_inline]]
+inline Wrench accelerations(const DerivedShipConstants& c, const Wrench& f) {
+  return {f.X_N * c.inv_m_plus_m_x_kg,
+          (c.izz_total_kgm2 * f.Y_N - c.m_x_G_kgm * f.N_Nm) * c.inv_sway_yaw_det,
+          (c.m_plus_m_y_kg * f.N_Nm - c.m_x_G_kgm * f.Y_N) * c.inv_sway_yaw_det};
+}
+
+/// A rudder angle as the stages use it: its sin_cos_rudder() and the accelerations() of its
+/// rudder_wrench_per_lift() (what one unit of rudder_lift() adds to du/dt, dv/dt, dr/dt).
+struct RudderAngle {
+  SinCos trig;            ///< sine and cosine of the angle
+  Wrench accel_per_lift;  ///< accelerations per unit of rudder_lift() [m/s^2, m/s^2, rad/s^2 per m^2/s^2]
+};
+
+/// The RudderAngle of delta_rad for a ship with the step's force constants.
+inline RudderAngle rudder_angle(const ShipParams& params, const ForceConstants& c,
+                                double delta_rad) {
+  const SinCos trig = sin_cos_rudder(delta_rad);
+  return {trig, accelerations(params.derived, rudder_wrench_per_lift(c, trig))};
+}
+
 /// derivatives() with the heading's cosine and sine, sin_cos_rudder() of the rudder angle and
 /// the step environment already known (the integrator rotates the heading from the step's start
 /// instead of calling libm at every stage, and reuses the rudder's where the angle repeats).
@@ -122,7 +145,7 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
                                          const ShipControls& controls, const EnvSample& env,
                                          const StepEnvironment& step_env, bool seakeeping,
                                          const WavePhases* wave_phases, double cos_psi,
-                                         double sin_psi, const SinCos& rudder) {
+                                         double sin_psi, const RudderAngle& rudder) {
   const double u = state.u_mps;
   const double v = state.v_mps;
   const double r = state.r_radps;
@@ -138,10 +161,10 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
   const ThrustPolynomial shaft = thrust_polynomial(params.propeller, state.n_rps,
                                                    state.pitch_ratio);
   const double thrust = thrust_from_inflow(params, k, inflow.u_P_mps, shaft);
+  const double lift = rudder_lift(params, inflow, rudder.trig, thrust,
+                                  jet_speed_squared(params, k, u, inflow.wake_factor, shaft));
   Wrench f = hull_wrench(params, k.hull, u, v, r, inflow.speed_mps, inflow.inv_speed_spm) +
-             propeller_wrench(params, thrust) +
-             rudder_from_inflow(params, k, inflow, rudder, thrust,
-                                jet_speed_squared(params, k, u, inflow.wake_factor, shaft));
+             propeller_wrench(params, thrust);
   // everything else, skipped cheaply where the ship or the controls have none of it
   if (step_env.wind) {
     f = f + wind_force_with_heading(env, step_env, cos_psi, sin_psi, u + current_u,
@@ -157,14 +180,17 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
     f = f + anchor.wrench;
   }
 
-  // MMG standard eq. 4 about midship, with the x_G coupling
+  // MMG standard eq. 4 about midship, with the x_G coupling; linear in the forces, so the
+  // rudder's wrench, the last force of a stage to be known, enters through its own accelerations
   const DerivedShipConstants& c = params.derived;
+  const Wrench inertial{c.m_plus_m_y_kg * v * r + c.m_x_G_kgm * r * r, -c.m_plus_m_x_kg * u * r,
+                        -c.m_x_G_kgm * u * r};
+  const Wrench a = accelerations(c, f + inertial);
+  const Wrench& a_rudder = rudder.accel_per_lift;
   StateDot dot;
-  dot.u_mps2 = (f.X_N + c.m_plus_m_y_kg * v * r + c.m_x_G_kgm * r * r) * c.inv_m_plus_m_x_kg;
-  const double rhs_y = f.Y_N - c.m_plus_m_x_kg * u * r;
-  const double rhs_n = f.N_Nm - c.m_x_G_kgm * u * r;
-  dot.v_mps2 = (c.izz_total_kgm2 * rhs_y - c.m_x_G_kgm * rhs_n) * c.inv_sway_yaw_det;
-  dot.r_radps2 = (c.m_plus_m_y_kg * rhs_n - c.m_x_G_kgm * rhs_y) * c.inv_sway_yaw_det;
+  dot.u_mps2 = a.X_N + lift * a_rudder.X_N;
+  dot.v_mps2 = a.Y_N + lift * a_rudder.Y_N;
+  dot.r_radps2 = a.N_Nm + lift * a_rudder.N_Nm;
   // kinematics over ground
   dot.north_mps = cos_psi * u - sin_psi * v + current_n;
   dot.east_mps = sin_psi * u + cos_psi * v + current_e;

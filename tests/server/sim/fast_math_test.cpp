@@ -61,4 +61,23 @@ TEST_CASE("fast_exp stays within its stated relative error of std::exp") {
   CHECK(std::isnan(fast_exp(std::nan(""))));
 }
 
+TEST_CASE("fast_exp_minus stays within its stated relative error of std::exp(-z)") {
+  double worst = 0.0;
+  const auto check_at = [&](double z) {
+    const double exact = std::exp(-z);
+    worst = std::max(worst, std::abs(fast_exp_minus(z) - exact) / exact);
+  };
+  // the polynomial's interval densely, then the wake arguments on both sides of its limit
+  for (int i = 0; i < kGridPoints; ++i) {
+    check_at(kExpMinusPolynomialLimit * i / (kGridPoints - 1));
+  }
+  std::mt19937_64 rng(kSeed);
+  std::uniform_real_distribution<double> wake(0.0, 8.0);
+  for (int i = 0; i < kGridPoints; ++i) check_at(wake(rng));
+  MESSAGE("largest relative |fast_exp_minus - exp(-z)| " << worst << " (seed " << kSeed << ")");
+  CHECK(worst <= kExpMinusMaxRelativeError);
+  CHECK(fast_exp_minus(1000.0) == 0.0);
+  CHECK(std::isnan(fast_exp_minus(std::nan(""))));
+}
+
 }  // namespace lastmile::sim::detail
