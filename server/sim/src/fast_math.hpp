@@ -71,6 +71,14 @@ inline SinCos rotate(const SinCos& a, double h) {
   return {a.sin * d.cos + a.cos * d.sin, a.cos * d.cos - a.sin * d.sin};
 }
 
+/// (c0 + c1 x) + (c2 + c3 x) x^2, with x^2 supplied: the four-term block of the polynomials
+/// below, which combine such blocks with x^4 and x^8 (Estrin's scheme, so that the chain of
+/// dependent operations is short).
+[[gnu::always_inline]]
+inline double estrin_block(double c0, double c1, double c2, double c3, double x, double x2) {
+  return (c0 + c1 * x) + (c2 + c3 * x) * x2;
+}
+
 /// Largest |x| for which fast_asin() uses its polynomial (30 deg of drift; libm beyond).
 inline constexpr double kAsinPolynomialLimit = 0.5;
 /// Largest difference between fast_asin() and std::asin on [-1, 1] [rad] (checked in the tests;
@@ -104,18 +112,9 @@ inline double fast_asin_with_square(double x, double t) {
   const double t2 = t * t;
   const double t4 = t2 * t2;
   const double t8 = t4 * t4;
-  // Estrin: pairs, then quadruples, then the two halves
-  const double p01 = c0 + c1 * t;
-  const double p23 = c2 + c3 * t;
-  const double p45 = c4 + c5 * t;
-  const double p67 = c6 + c7 * t;
-  const double p89 = c8 + c9 * t;
-  const double p1011 = c10 + c11 * t;
-  const double p0_3 = p01 + p23 * t2;
-  const double p4_7 = p45 + p67 * t2;
-  const double p8_11 = p89 + p1011 * t2;
-  const double p8_12 = p8_11 + c12 * t4;
-  const double p0_7 = p0_3 + p4_7 * t4;
+  const double p0_7 =
+      estrin_block(c0, c1, c2, c3, t, t2) + estrin_block(c4, c5, c6, c7, t, t2) * t4;
+  const double p8_12 = estrin_block(c8, c9, c10, c11, t, t2) + c12 * t4;
   return x * (p0_7 + p8_12 * t8);
 }
 
@@ -158,10 +157,9 @@ inline double fast_exp(double x) {
   const double r2 = r * r;
   const double r4 = r2 * r2;
   const double r8 = r4 * r4;
-  const double p0_3 = (c0 + c1 * r) + (c2 + c3 * r) * r2;
-  const double p4_7 = (c4 + c5 * r) + (c6 + c7 * r) * r2;
-  const double p8_11 = (c8 + c9 * r) + (c10 + c11 * r) * r2;
-  const double exp_r = (p0_3 + p4_7 * r4) + p8_11 * r8;
+  const double exp_r =
+      (estrin_block(c0, c1, c2, c3, r, r2) + estrin_block(c4, c5, c6, c7, r, r2) * r4) +
+      estrin_block(c8, c9, c10, c11, r, r2) * r8;
   // 2^k for |k| <= 1010: the biased exponent in bits 52..62
   const auto biased = static_cast<std::uint64_t>(static_cast<std::int64_t>(k) + 1023);
   return exp_r * std::bit_cast<double>(biased << 52);
@@ -201,11 +199,11 @@ inline double fast_exp_minus(double z) {
   const double y2 = y * y;
   const double y4 = y2 * y2;
   const double y8 = y4 * y4;
-  const double p0_3 = (c0 + c1 * y) + (c2 + c3 * y) * y2;
-  const double p4_7 = (c4 + c5 * y) + (c6 + c7 * y) * y2;
-  const double p8_11 = (c8 + c9 * y) + (c10 + c11 * y) * y2;
-  const double p12_15 = (c12 + c13 * y) + (c14 + c15 * y) * y2;
-  return (p0_3 + p4_7 * y4) + (p8_11 + p12_15 * y4) * y8;
+  const double p0_7 =
+      estrin_block(c0, c1, c2, c3, y, y2) + estrin_block(c4, c5, c6, c7, y, y2) * y4;
+  const double p8_15 =
+      estrin_block(c8, c9, c10, c11, y, y2) + estrin_block(c12, c13, c14, c15, y, y2) * y4;
+  return p0_7 + p8_15 * y8;
 }
 
 }  // namespace lastmile::sim::detail
