@@ -2,7 +2,9 @@
 # bench-sim-ab.sh [BASE_REV] [RUNS]: times the ship model of the working tree against that of
 # BASE_REV (default HEAD) in one process, run by run in turn (server/tools/bench_ab). Each build
 # is compiled as the release build compiles the model (-O2, -fno-math-errno) into its own shared
-# object. Prints, per case, the best and median times and the median ratio new / base.
+# object; NEW_FLAGS adds compiler flags to the working tree's (NEW_FLAGS=-march=x86-64-v3 with
+# BASE_REV HEAD times a flag alone). Prints, per case, the best and median times and the median
+# ratio new / base.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 base_rev=${1:-HEAD}
@@ -13,18 +15,20 @@ mkdir -p "$work/base"
 git -C "$here" archive "$base_rev" server/core server/sim server/shipfile server/tools/src \
   server/tools/include | tar -x -C "$work/base"
 flags=(-O2 -g -DNDEBUG -std=c++20 -fno-math-errno -fPIC -shared -Wl,-Bsymbolic -w)
-build_object() {  # build_object TREE OUT: the kernel with TREE's model
-  local tree=$1
-  c++ "${flags[@]}" -isystem /usr/include/eigen3 \
+build_object() {  # build_object TREE OUT [FLAGS...]: the kernel with TREE's model
+  local tree=$1 out=$2
+  shift 2
+  c++ "${flags[@]}" "$@" -isystem /usr/include/eigen3 \
     -I"$tree/server/core/include" -I"$tree/server/sim/include" \
     -I"$tree/server/shipfile/include" -I"$tree/server/tools/include" \
-    -o "$2" "$here/server/tools/bench_ab/ab_kernel.cpp" "$tree"/server/sim/src/*.cpp \
+    -o "$out" "$here/server/tools/bench_ab/ab_kernel.cpp" "$tree"/server/sim/src/*.cpp \
     "$tree"/server/core/src/*.cpp "$tree"/server/shipfile/src/*.cpp \
     "$tree/server/tools/src/wave_forcing.cpp"
 }
 echo "building $base_rev and the working tree ..."
 build_object "$work/base" "$work/base.so" &
-build_object "$here" "$work/new.so" &
+read -r -a new_flags <<< "${NEW_FLAGS:-}"
+build_object "$here" "$work/new.so" "${new_flags[@]}" &
 c++ -O2 -std=c++20 -o "$work/driver" "$here/server/tools/bench_ab/ab_driver.cpp" -ldl &
 wait %1 && wait %2 && wait %3
 "$work/driver" "$work/base.so" "$work/new.so" "$here/scenarios/ships" "$runs"
