@@ -9,6 +9,10 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 base_rev=${1:-HEAD}
 runs=${2:-60}
+if ! git -C "$here" rev-parse --verify --quiet "$base_rev^{commit}" > /dev/null; then
+  echo "bench-sim-ab: '$base_rev' is not a revision of this repository" >&2
+  exit 2
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base"
