@@ -115,9 +115,9 @@ StateDot heun_sum(const StateDot& a, const StateDot& b) {
 
 // rudder_angle() of the stages' rudder angle, recomputed only when the angle changes (the
 // middle stages share theirs, and a steady rudder keeps its angle over whole steps)
-class RudderTrig {
+class StageRudder {
  public:
-  RudderTrig(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad)
+  StageRudder(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad)
       : params_(params),
         forces_(forces),
         angle_rad_(delta_rad),
@@ -209,7 +209,7 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   const std::size_t wave_terms = waves != nullptr ? waves->count : 0;
   const bool seakeeping = !seakeeping_at_rest(wave_terms, start.seakeeping);
   const bool extras = seakeeping || start.anchor_deployed;
-  RudderTrig rudder(params, step_env.forces, state.delta_rad);
+  StageRudder rudder(params, step_env.forces, state.delta_rad);
   // wave phases: those of the step's start, moved on to each later stage's place and time by
   // angle addition (one sine and cosine per wave component and step)
   const bool in_waves = wave_terms > 0;
