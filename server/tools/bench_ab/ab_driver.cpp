@@ -14,16 +14,16 @@ namespace {
 
 using RunFn = double (*)(const char*, int, double*);
 using CasesFn = int (*)();
+using NameFn = const char* (*)(int);
+using StepsFn = long (*)();
 
-/// One build: its run function.
+/// One build: the kernel's functions.
 struct Build {
   RunFn run = nullptr;
   CasesFn cases = nullptr;
+  NameFn case_name = nullptr;
+  StepsFn steps = nullptr;
 };
-
-const char* const kCaseNames[] = {"KVLCC2 model, 35 deg, dt 0.01 s (the trial's steps)",
-                                  "KCS 18 kn, 20 deg, calm deep water",
-                                  "KCS 18 kn, 20 deg, wind, current, h/T 1.5, regular wave"};
 
 bool open_build(const char* path, Build& out) {
   // local and deep binding: each object keeps its own copy of the model
@@ -34,7 +34,10 @@ bool open_build(const char* path, Build& out) {
   }
   out.run = reinterpret_cast<RunFn>(dlsym(handle, "lastmile_ab_run"));
   out.cases = reinterpret_cast<CasesFn>(dlsym(handle, "lastmile_ab_cases"));
-  if (out.run == nullptr || out.cases == nullptr) {
+  out.case_name = reinterpret_cast<NameFn>(dlsym(handle, "lastmile_ab_case_name"));
+  out.steps = reinterpret_cast<StepsFn>(dlsym(handle, "lastmile_ab_steps"));
+  if (out.run == nullptr || out.cases == nullptr || out.case_name == nullptr ||
+      out.steps == nullptr) {
     std::fprintf(stderr, "bench-sim-ab: %s lacks the kernel's functions\n", path);
     return false;
   }
@@ -61,8 +64,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench-sim-ab: RUNS must be at least 3\n");
     return 2;
   }
-  const int cases = std::min(base.cases(), work.cases());
-  std::printf("%d runs of 25000 RK4 steps per case and build, in turn; times in ms\n", runs);
+  const int cases = work.cases();
+  // both objects are built from the same kernel source: its cases and steps are one list
+  std::printf("%d runs of %ld RK4 steps per case and build, in turn; times in ms\n", runs,
+              work.steps());
   for (int c = 0; c < cases; ++c) {
     std::vector<double> t_base;
     std::vector<double> t_work;
@@ -77,7 +82,7 @@ int main(int argc, char** argv) {
       ratio.push_back(t_work.back() / t_base.back());
     }
     std::printf("%s\n  base: best %.3f median %.3f   new: best %.3f median %.3f\n",
-                kCaseNames[c], quantile(t_base, 0.0), quantile(t_base, 0.5),
+                work.case_name(c), quantile(t_base, 0.0), quantile(t_base, 0.5),
                 quantile(t_work, 0.0), quantile(t_work, 0.5));
     std::printf("  new / base, median of %d side-by-side runs: %.3f (quartiles %.3f, %.3f)%s\n",
                 runs, quantile(ratio, 0.5), quantile(ratio, 0.25), quantile(ratio, 0.75),

@@ -1,7 +1,9 @@
 // The step loops that scripts/bench-sim-ab.sh times: compiled into one shared object per source
 // tree (this file from the working tree, the sim, core, shipfile and wave forcing sources from
 // the tree being timed), so that two revisions run in one process and share its machine state.
-// Uses only the model's public interface, which both revisions must have.
+// Uses only the model's public interface, which both revisions must have; so it sets up its
+// cases itself rather than through lastmile-bench-sim's code, which BASE_REV may lack (the
+// full environment is the benchmark's).
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -22,6 +24,7 @@ constexpr long kSteps = 25000;
 
 /// One case: a ship, its speed, rudder order, step and surroundings.
 struct AbCase {
+  const char* name;
   const char* ship_file;
   double speed_mps;
   double rudder_deg;
@@ -30,15 +33,23 @@ struct AbCase {
 };
 
 constexpr AbCase kCases[] = {
-    {"kvlcc2_model.json", 1.179, 35.0, 0.01, false},  // the trial's steps
-    {"kcs.json", 9.26, 20.0, 0.05, false},            // calm deep water, 18 kn
-    {"kcs.json", 9.26, 20.0, 0.05, true},             // the benchmark's full environment
+    {"KVLCC2 model, 35 deg, dt 0.01 s (the trial's steps)", "kvlcc2_model.json", 1.179, 35.0,
+     0.01, false},
+    {"KCS 18 kn, 20 deg, calm deep water", "kcs.json", 9.26, 20.0, 0.05, false},
+    {"KCS 18 kn, 20 deg, wind, current, h/T 1.5, regular wave", "kcs.json", 9.26, 20.0, 0.05,
+     true},
 };
 
 }  // namespace
 
 /// Number of cases lastmile_ab_run() knows.
 extern "C" int lastmile_ab_cases() { return static_cast<int>(std::size(kCases)); }
+
+/// The name of case `index`, for the driver's report.
+extern "C" const char* lastmile_ab_case_name(int index) { return kCases[index].name; }
+
+/// RK4 steps per timed run.
+extern "C" long lastmile_ab_steps() { return kSteps; }
 
 /// Times kSteps RK4 steps of case `index` with the ship files in `ships_dir`; adds the final
 /// north position to `checksum` (the same in builds that give the same bits). Milliseconds.
