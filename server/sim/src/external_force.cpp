@@ -66,8 +66,8 @@ StepEnvironment compute_step_environment(const ShipParams& params, const EnvSamp
     return memo;
   };
   StepEnvironment e;
-  e.shallow = shallow_water_factors(params, env.depth_m);
-  e.forces = force_constants(params, e.shallow, env.water_density_kgpm3);
+  e.forces = force_constants(params, shallow_water_factors(params, env.depth_m),
+                             env.water_density_kgpm3);
   if (env.current_speed_mps != 0.0) {
     const TrigMemo& set = trig(current_memo, env.current_set_rad);
     e.current_north_mps = env.current_speed_mps * set.cos;

@@ -7,13 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+#include "lanes.hpp"
+
 namespace lastmile::sim::detail {
 
-/// Sine and cosine of one angle.
-struct SinCos {
-  double sin = 0.0;
-  double cos = 1.0;
+/// Sine and cosine of one angle (of one angle per lane for Lanes2).
+template <class T>
+struct BasicSinCos {
+  T sin = 0.0;
+  T cos = 1.0;
 };
+using SinCos = BasicSinCos<double>;
 
 /// Largest |x| [rad] for which sin_cos() uses its series (error below 1e-13 there).
 inline constexpr double kSeriesLimit_rad = 1.6;
@@ -53,29 +57,55 @@ inline SinCos sin_cos_rudder(double x) {
   return {x * s, c};
 }
 
+/// sin and cos of a small h, |h| <= kIncrementLimit_rad: series to h^9 / h^10.
+template <class T>
+[[gnu::always_inline]] inline BasicSinCos<T> sin_cos_increment(T h) {
+  const T h2 = h * h;
+  BasicSinCos<T> d;
+  d.sin = h * (1.0 + h2 * (-1.0 / 6.0 + h2 * (1.0 / 120.0 + h2 * (-1.0 / 5040.0 +
+          h2 / 362880.0))));
+  d.cos = 1.0 + h2 * (-0.5 + h2 * (1.0 / 24.0 + h2 * (-1.0 / 720.0 + h2 * (1.0 / 40320.0 -
+          h2 / 3628800.0))));
+  return d;
+}
+
+/// sin and cos of (a + h) from those of a and the increment's d (angle addition).
+template <class T>
+[[gnu::always_inline]] inline BasicSinCos<T> add_angle(const BasicSinCos<T>& a,
+                                                       const BasicSinCos<T>& d) {
+  return {a.sin * d.cos + a.cos * d.sin, a.cos * d.cos - a.sin * d.sin};
+}
+
 /// sin and cos of (a + h) from those of a and a small h (angle addition).
 [[gnu::always_inline]]
 inline SinCos rotate(const SinCos& a, double h) {
   if (h == 0.0) return a;  // the first stage of a step
-  SinCos d;
-  if (std::abs(h) <= kIncrementLimit_rad) {
-    // heading change within a step: series to h^9 / h^10
-    const double h2 = h * h;
-    d.sin = h * (1.0 + h2 * (-1.0 / 6.0 + h2 * (1.0 / 120.0 + h2 * (-1.0 / 5040.0 +
-            h2 / 362880.0))));
-    d.cos = 1.0 + h2 * (-0.5 + h2 * (1.0 / 24.0 + h2 * (-1.0 / 720.0 + h2 * (1.0 / 40320.0 -
-            h2 / 3628800.0))));
-  } else {
-    d = sin_cos(h);
+  if (std::abs(h) <= kIncrementLimit_rad) return add_angle(a, sin_cos_increment(h));
+  return add_angle(a, sin_cos(h));
+}
+/// rotate() on each lane.
+[[gnu::always_inline]]
+inline BasicSinCos<Lanes2> rotate(const BasicSinCos<Lanes2>& a, Lanes2 h) {
+  BasicSinCos<Lanes2> d = sin_cos_increment(h);
+  const Mask2 large = abs_of(h) > kIncrementLimit_rad;
+  if (any(large)) {
+    // an increment beyond the short series on either lane: sin_cos() there
+    const SinCos d0 = sin_cos(h[0]);
+    const SinCos d1 = sin_cos(h[1]);
+    d.sin = select(large, Lanes2(d0.sin, d1.sin), d.sin);
+    d.cos = select(large, Lanes2(d0.cos, d1.cos), d.cos);
   }
-  return {a.sin * d.cos + a.cos * d.sin, a.cos * d.cos - a.sin * d.sin};
+  const BasicSinCos<Lanes2> turned = add_angle(a, d);
+  const Mask2 still = h == 0.0;
+  return {select(still, a.sin, turned.sin), select(still, a.cos, turned.cos)};
 }
 
 /// (c0 + c1 x) + (c2 + c3 x) x^2, with x^2 supplied: the four-term block of the polynomials
 /// below, which combine such blocks with x^4 and x^8 (Estrin's scheme, so that the chain of
 /// dependent operations is short).
-[[gnu::always_inline]]
-inline double estrin_block(double c0, double c1, double c2, double c3, double x, double x2) {
+template <class T>
+[[gnu::always_inline]] inline T estrin_block(double c0, double c1, double c2, double c3, T x,
+                                             T x2) {
   return (c0 + c1 * x) + (c2 + c3 * x) * x2;
 }
 
@@ -93,9 +123,8 @@ inline constexpr double kAsinMaxError_rad = 5e-16;
 /// v^2 / (u^2 + v^2) comes from a division side by side with the square root of U, so that the
 /// polynomial does not wait for both in a row. Odd in x exactly when t is even (mirror symmetry
 /// of the model holds bit for bit).
-[[gnu::always_inline]]
-inline double fast_asin_with_square(double x, double t) {
-  if (!(t <= kAsinPolynomialLimit * kAsinPolynomialLimit)) return std::asin(x);
+template <class T>
+[[gnu::always_inline]] inline T asin_polynomial(T x, T t) {
   constexpr double c0 = 1.0;
   constexpr double c1 = 0.1666666666666608;
   constexpr double c2 = 0.07500000000133217;
@@ -109,13 +138,26 @@ inline double fast_asin_with_square(double x, double t) {
   constexpr double c10 = 0.02005797680886287;
   constexpr double c11 = -0.01727367701250652;
   constexpr double c12 = 0.03275172511579212;
-  const double t2 = t * t;
-  const double t4 = t2 * t2;
-  const double t8 = t4 * t4;
-  const double p0_7 =
+  const T t2 = t * t;
+  const T t4 = t2 * t2;
+  const T t8 = t4 * t4;
+  const T p0_7 =
       estrin_block(c0, c1, c2, c3, t, t2) + estrin_block(c4, c5, c6, c7, t, t2) * t4;
-  const double p8_12 = estrin_block(c8, c9, c10, c11, t, t2) + c12 * t4;
+  const T p8_12 = estrin_block(c8, c9, c10, c11, t, t2) + c12 * t4;
   return x * (p0_7 + p8_12 * t8);
+}
+
+[[gnu::always_inline]]
+inline double fast_asin_with_square(double x, double t) {
+  if (!(t <= kAsinPolynomialLimit * kAsinPolynomialLimit)) return std::asin(x);
+  return asin_polynomial(x, t);
+}
+/// fast_asin_with_square() on each lane.
+[[gnu::always_inline]] inline Lanes2 fast_asin_with_square(Lanes2 x, Lanes2 t) {
+  const Lanes2 p = asin_polynomial(x, t);
+  const Mask2 beyond = !(t <= kAsinPolynomialLimit * kAsinPolynomialLimit);
+  if (!any(beyond)) return p;
+  return select(beyond, Lanes2(std::asin(x[0]), std::asin(x[1])), p);
 }
 
 /// asin(x) for x in [-1, 1]: fast_asin_with_square(x, x^2). Odd in x exactly.
@@ -176,9 +218,8 @@ inline constexpr double kExpMinusMaxRelativeError = 8e-16;
 /// y = z - 1 in [-1, 1] (coefficients derived for this project from that definition) in
 /// Estrin's scheme, with no range reduction, so that it waits for fewer operations in a row
 /// than fast_exp(); fast_exp(-z) beyond and for NaN.
-[[gnu::always_inline]]
-inline double fast_exp_minus(double z) {
-  if (!(z <= kExpMinusPolynomialLimit)) return fast_exp(-z);
+template <class T>
+[[gnu::always_inline]] inline T exp_minus_polynomial(T z) {
   constexpr double c0 = 0.36787944117144233;
   constexpr double c1 = -0.36787944117144233;
   constexpr double c2 = 0.18393972058572122;
@@ -195,15 +236,28 @@ inline double fast_exp_minus(double z) {
   constexpr double c13 = -5.90711356198195e-11;
   constexpr double c14 = 4.290730862162969e-12;
   constexpr double c15 = -2.8548939764408095e-13;
-  const double y = z - 1.0;
-  const double y2 = y * y;
-  const double y4 = y2 * y2;
-  const double y8 = y4 * y4;
-  const double p0_7 =
+  const T y = z - 1.0;
+  const T y2 = y * y;
+  const T y4 = y2 * y2;
+  const T y8 = y4 * y4;
+  const T p0_7 =
       estrin_block(c0, c1, c2, c3, y, y2) + estrin_block(c4, c5, c6, c7, y, y2) * y4;
-  const double p8_15 =
+  const T p8_15 =
       estrin_block(c8, c9, c10, c11, y, y2) + estrin_block(c12, c13, c14, c15, y, y2) * y4;
   return p0_7 + p8_15 * y8;
+}
+
+[[gnu::always_inline]]
+inline double fast_exp_minus(double z) {
+  if (!(z <= kExpMinusPolynomialLimit)) return fast_exp(-z);
+  return exp_minus_polynomial(z);
+}
+/// fast_exp_minus() on each lane.
+[[gnu::always_inline]] inline Lanes2 fast_exp_minus(Lanes2 z) {
+  const Lanes2 p = exp_minus_polynomial(z);
+  const Mask2 beyond = !(z <= kExpMinusPolynomialLimit);
+  if (!any(beyond)) return p;
+  return select(beyond, Lanes2(fast_exp(-z[0]), fast_exp(-z[1])), p);
 }
 
 }  // namespace lastmile::sim::detail

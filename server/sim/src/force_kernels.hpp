@@ -10,12 +10,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "fast_math.hpp"
 #include "lastmile/sim/ship_model.hpp"
 #include "lastmile/sim/ship_params.hpp"
 
 namespace lastmile::sim::detail {
+
+/// A wrench on each lane (see Lanes2).
+struct LaneWrench {
+  Lanes2 X_N = 0.0;
+  Lanes2 Y_N = 0.0;
+  Lanes2 N_Nm = 0.0;
+};
+[[gnu::always_inline]] inline LaneWrench operator+(const LaneWrench& a, const LaneWrench& b) {
+  return {a.X_N + b.X_N, a.Y_N + b.Y_N, a.N_Nm + b.N_Nm};
+}
+/// The wrench type of the kernels for double (Wrench) and for Lanes2 (LaneWrench).
+template <class T>
+using WrenchOf = std::conditional_t<kLanes<T>, LaneWrench, Wrench>;
 
 /// Below this speed [m/s] the drift angle and r' are taken as zero.
 inline constexpr double kInflowRestSpeed_mps = 1e-9;
@@ -30,22 +44,46 @@ inline constexpr double kAsternBlend = 0.05;
 ///   X = ahead (-R0 U^2 + Xvv v^2 + Xrr r^2 + Xvvvv v^4 / U^2) + Xvr v r
 ///   Y = U (Yv v + ahead Yr r) + (Yvvv v^3 + Yvvr v^2 r + Yvrr v r^2 + Yrrr r^3) / U
 ///   N = U (Nv ahead v + Nr r) + (Nvvv v^3 + Nvvr v^2 r + Nvrr v r^2 + Nrrr r^3) / U.
-struct HullCoefficients {
-  double R0 = 0.0, Xvv = 0.0, Xvr = 0.0, Xrr = 0.0, Xvvvv = 0.0;             ///< [kg/m]..
-  double Yv = 0.0, Yr = 0.0, Yvvv = 0.0, Yvvr = 0.0, Yvrr = 0.0, Yrrr = 0.0;  ///< surge/sway
-  double Nv = 0.0, Nr = 0.0, Nvvv = 0.0, Nvvr = 0.0, Nvrr = 0.0, Nrrr = 0.0;  ///< yaw
+template <class T>
+struct BasicHullCoefficients {
+  T R0 = 0.0, Xvv = 0.0, Xvr = 0.0, Xrr = 0.0, Xvvvv = 0.0;             ///< [kg/m]..
+  T Yv = 0.0, Yr = 0.0, Yvvv = 0.0, Yvvr = 0.0, Yvrr = 0.0, Yrrr = 0.0;  ///< surge/sway
+  T Nv = 0.0, Nr = 0.0, Nvvv = 0.0, Nvvr = 0.0, Nvrr = 0.0, Nrrr = 0.0;  ///< yaw
 };
+using HullCoefficients = BasicHullCoefficients<double>;
 
 /// What the hull, propeller and rudder forces need that holds over a step (density, depth).
-struct ForceConstants {
-  HullCoefficients hull;            ///< dimensional hull derivatives
-  double rho_D2_kgpm = 0.0;         ///< rho D_P^2 [kg/m]: thrust = rho D^2 (K_T n^2 D^2)
-  double wash_per_N_m2ps2 = 0.0;    ///< 8 / (pi D_P^2 rho): jet speed^2 per newton of thrust
-  double wash_per_load = 0.0;       ///< rho D^2 times wash_per_N (8 / pi): per K_T n^2 D^2 [-]
-  double rudder_X_kgpm = 0.0;       ///< -(1 - t_R) 0.5 rho A_R f_alpha [kg/m]
-  double rudder_Y_kgpm = 0.0;       ///< -(1 + a_H) 0.5 rho A_R f_alpha [kg/m]
-  double rudder_N_kg = 0.0;         ///< -(x_R + a_H x_H) 0.5 rho A_R f_alpha [kg]
+template <class T>
+struct BasicForceConstants {
+  BasicHullCoefficients<T> hull;  ///< dimensional hull derivatives
+  T rho_D2_kgpm = 0.0;            ///< rho D_P^2 [kg/m]: thrust = rho D^2 (K_T n^2 D^2)
+  T wash_per_N_m2ps2 = 0.0;       ///< 8 / (pi D_P^2 rho): jet speed^2 per newton of thrust
+  T wash_per_load = 0.0;          ///< rho D^2 times wash_per_N (8 / pi): per K_T n^2 D^2 [-]
+  T rudder_X_kgpm = 0.0;          ///< -(1 - t_R) 0.5 rho A_R f_alpha [kg/m]
+  T rudder_Y_kgpm = 0.0;          ///< -(1 + a_H) 0.5 rho A_R f_alpha [kg/m]
+  T rudder_N_kg = 0.0;            ///< -(x_R + a_H x_H) 0.5 rho A_R f_alpha [kg]
 };
+using ForceConstants = BasicForceConstants<double>;
+
+/// Two ships' HullCoefficients, one per lane.
+inline BasicHullCoefficients<Lanes2> zip(const HullCoefficients& a, const HullCoefficients& b) {
+  return {{a.R0, b.R0},     {a.Xvv, b.Xvv},   {a.Xvr, b.Xvr},   {a.Xrr, b.Xrr},
+          {a.Xvvvv, b.Xvvvv}, {a.Yv, b.Yv},   {a.Yr, b.Yr},     {a.Yvvv, b.Yvvv},
+          {a.Yvvr, b.Yvvr}, {a.Yvrr, b.Yvrr}, {a.Yrrr, b.Yrrr}, {a.Nv, b.Nv},
+          {a.Nr, b.Nr},     {a.Nvvv, b.Nvvv}, {a.Nvvr, b.Nvvr}, {a.Nvrr, b.Nvrr},
+          {a.Nrrr, b.Nrrr}};
+}
+
+/// Two ships' ForceConstants, one per lane.
+inline BasicForceConstants<Lanes2> zip(const ForceConstants& a, const ForceConstants& b) {
+  return {zip(a.hull, b.hull),
+          {a.rho_D2_kgpm, b.rho_D2_kgpm},
+          {a.wash_per_N_m2ps2, b.wash_per_N_m2ps2},
+          {a.wash_per_load, b.wash_per_load},
+          {a.rudder_X_kgpm, b.rudder_X_kgpm},
+          {a.rudder_Y_kgpm, b.rudder_Y_kgpm},
+          {a.rudder_N_kg, b.rudder_N_kg}};
+}
 
 /// The ForceConstants of a ship at water density rho with the given shallow-water factors.
 inline ForceConstants force_constants(const ShipParams& params, const ShallowWaterFactors& sh,
@@ -86,25 +124,29 @@ inline ForceConstants force_constants(const ShipParams& params, const ShallowWat
 }
 
 /// Flow at the propeller for a through-water motion (u, v at midship, r).
-struct PropellerInflow {
-  double speed_mps = 0.0;    ///< U = sqrt(u^2 + v^2) [m/s]
-  double inv_speed_spm = 0.0;  ///< 1 / U [s/m] (0 at rest)
-  double beta_rad = 0.0;     ///< drift angle at midship, asin(-v/U) [rad] (0 at rest)
-  double r_radps = 0.0;      ///< yaw rate [rad/s] (0 at rest, where r' is taken as zero)
-  double u_P_mps = 0.0;      ///< axial inflow to the propeller (1 - w_P) u [m/s]
-  double wake_factor = 0.0;  ///< 1 - w_P [-] (1 astern)
+template <class T>
+struct BasicPropellerInflow {
+  T speed_mps = 0.0;      ///< U = sqrt(u^2 + v^2) [m/s]
+  T inv_speed_spm = 0.0;  ///< 1 / U [s/m] (0 at rest)
+  T beta_rad = 0.0;       ///< drift angle at midship, asin(-v/U) [rad] (0 at rest)
+  T r_radps = 0.0;        ///< yaw rate [rad/s] (0 at rest, where r' is taken as zero)
+  T u_P_mps = 0.0;        ///< axial inflow to the propeller (1 - w_P) u [m/s]
+  T wake_factor = 0.0;    ///< 1 - w_P [-] (1 astern)
 };
+using PropellerInflow = BasicPropellerInflow<double>;
 
 /// Drift angle and the effective wake (MMG eq. 16, either wake model; no wake when moving
-/// astern), with beta_P = beta - x'_P r' and r' = r L / U.
+/// astern), with beta_P = beta - x'_P r' and r' = r L / U. For double or Lanes2 (see lanes.hpp:
+/// the lanes leave rest and astern to the scalar code).
+template <class T, class F>
 [[gnu::always_inline]]
-inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, double v_mps,
-                                        double r_radps) {
-  PropellerInflow in;
-  const double v2 = v_mps * v_mps;
-  const double speed2 = u_mps * u_mps + v2;
-  in.speed_mps = std::sqrt(speed2);
-  if (in.speed_mps < kInflowRestSpeed_mps) {
+inline BasicPropellerInflow<T> propeller_inflow(const ShipParams& params, T u_mps, T v_mps,
+                                                T r_radps, F& fallback) {
+  BasicPropellerInflow<T> in;
+  const T v2 = v_mps * v_mps;
+  const T speed2 = u_mps * u_mps + v2;
+  in.speed_mps = sqrt_of(speed2);
+  if (rare(in.speed_mps < kInflowRestSpeed_mps, fallback)) {
     in.wake_factor = 1.0 - params.propeller.w_P0;
     in.u_P_mps = u_mps * in.wake_factor;
     return in;
@@ -113,54 +155,74 @@ inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, 
   in.inv_speed_spm = in.speed_mps * (1.0 / speed2);
   // the drift angle's sine, and its square from a division of its own (v^2 <= u^2 + v^2, so at
   // most 1), which the arcsine's polynomial takes while the square root is still running
-  in.beta_rad = fast_asin_with_square(std::clamp(-v_mps * in.inv_speed_spm, -1.0, 1.0),
+  in.beta_rad = fast_asin_with_square(clamp_of(-v_mps * in.inv_speed_spm, -1.0, 1.0),
                                       v2 / speed2);
   in.r_radps = r_radps;
-  if (u_mps <= 0.0) {
+  if (rare(u_mps <= 0.0, fallback)) {
     // astern: the hull wake does not reach the propeller
     in.wake_factor = 1.0;
     in.u_P_mps = u_mps;
     return in;
   }
   const PropellerParams& p = params.propeller;
-  const double beta_P = in.beta_rad - params.derived.x_P_m * r_radps * in.inv_speed_spm;
-  double one_minus_w = 1.0 - p.w_P0;
+  const T beta_P = in.beta_rad - params.derived.x_P_m * r_radps * in.inv_speed_spm;
+  T one_minus_w = 1.0 - p.w_P0;
   if (p.wake_model == WakeModel::exponential) {
     one_minus_w = 1.0 - p.w_P0 * fast_exp_minus(4.0 * beta_P * beta_P);
   } else if (p.C_1 > 0.0) {
     // (1 - w_P0) (1 + (1 - e) (C_2 - 1)) as (1 - w_P0) C_2 - (1 - w_P0) (C_2 - 1) e: both
     // factors are ready before the exponential e, which then waits for one product only
-    const double C_2 = beta_P > 0.0 ? p.C_2_plus : p.C_2_minus;
-    const double full = one_minus_w * C_2;
-    const double lost = one_minus_w * (C_2 - 1.0);
-    one_minus_w = full - lost * fast_exp_minus(p.C_1 * std::abs(beta_P));
+    const T C_2 = select(beta_P > 0.0, p.C_2_plus, p.C_2_minus);
+    const T full = one_minus_w * C_2;
+    const T lost = one_minus_w * (C_2 - 1.0);
+    one_minus_w = full - lost * fast_exp_minus(p.C_1 * abs_of(beta_P));
   }
   in.wake_factor = one_minus_w;
   in.u_P_mps = one_minus_w * u_mps;
   return in;
 }
 
+/// propeller_inflow() of one ship.
+[[gnu::always_inline]]
+inline PropellerInflow propeller_inflow(const ShipParams& params, double u_mps, double v_mps,
+                                        double r_radps) {
+  NoFallback scalar;
+  return propeller_inflow(params, u_mps, v_mps, r_radps, scalar);
+}
+
 /// K_T n^2 D^2 = a_0 + a_1 u_P + k_2 u_P^2: a_0 and a_1 from the shaft speed and pitch.
-struct ThrustPolynomial {
-  double a_0 = 0.0;  ///< [m^2/s^2]
-  double a_1 = 0.0;  ///< [m/s]
+template <class T>
+struct BasicThrustPolynomial {
+  T a_0 = 0.0;  ///< [m^2/s^2]
+  T a_1 = 0.0;  ///< [m/s]
 };
+using ThrustPolynomial = BasicThrustPolynomial<double>;
 
 /// The ThrustPolynomial at shaft speed n_rps and pitch ratio P/D (astern: K_T,astern =
-/// kt_astern_0 - kt_astern_1 J, thrust reversed).
+/// kt_astern_0 - kt_astern_1 J, thrust reversed; left to the scalar code by the lanes).
+template <class T, class F>
+[[gnu::always_inline]]
+inline BasicThrustPolynomial<T> thrust_polynomial(const PropellerParams& p, T n_rps,
+                                                  T pitch_ratio, F& fallback) {
+  const T nD = n_rps * p.diameter_m;
+  if (rare(!(n_rps >= 0.0), fallback)) return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
+  return {p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD, p.k_1 * nD};
+}
+
+/// thrust_polynomial() of one ship.
 [[gnu::always_inline]]
 inline ThrustPolynomial thrust_polynomial(const PropellerParams& p, double n_rps,
                                           double pitch_ratio) {
-  const double nD = n_rps * p.diameter_m;
-  if (n_rps >= 0.0) return {p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD, p.k_1 * nD};
-  return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
+  NoFallback scalar;
+  return thrust_polynomial(p, n_rps, pitch_ratio, scalar);
 }
 
 /// Thrust [N] for a given inflow and the shaft's thrust_polynomial(): rho D^2 (K_T n^2 D^2)
 /// multiplied out, so that n -> 0 stays finite (the k_2 u_P^2 term is a locked propeller's drag).
+template <class T>
 [[gnu::always_inline]]
-inline double thrust_from_inflow(const ShipParams& params, const ForceConstants& c,
-                                 double u_P_mps, const ThrustPolynomial& k) {
+inline T thrust_from_inflow(const ShipParams& params, const BasicForceConstants<T>& c, T u_P_mps,
+                            const BasicThrustPolynomial<T>& k) {
   return c.rho_D2_kgpm * (k.a_0 + u_P_mps * (k.a_1 + params.propeller.k_2 * u_P_mps));
 }
 
@@ -170,14 +232,15 @@ inline double thrust_from_inflow(const ShipParams& params, const ForceConstants&
 /// as a quadratic in the wake factor whose coefficients come from u alone. They are ready
 /// before the wake (which waits for the drift angle), so the jet waits for two products after
 /// it instead of the inflow, the thrust and the jet's sum in a row.
+template <class T>
 [[gnu::always_inline]]
-inline double jet_speed_squared(const ShipParams& params, const ForceConstants& c, double u_mps,
-                                double wake_factor, const ThrustPolynomial& k) {
+inline T jet_speed_squared(const ShipParams& params, const BasicForceConstants<T>& c, T u_mps,
+                           T wake_factor, const BasicThrustPolynomial<T>& k) {
   const PropellerParams& p = params.propeller;
   // u_P^2 + w (a_0 + a_1 W u + k_2 W^2 u^2) = (1 + w k_2) u^2 W^2 + w a_1 u W + w a_0
-  const double quadratic = (1.0 + c.wash_per_load * p.k_2) * u_mps * u_mps;
-  const double linear = c.wash_per_load * k.a_1 * u_mps;
-  const double constant = c.wash_per_load * k.a_0;
+  const T quadratic = (1.0 + c.wash_per_load * p.k_2) * u_mps * u_mps;
+  const T linear = c.wash_per_load * k.a_1 * u_mps;
+  const T constant = c.wash_per_load * k.a_0;
   return quadratic * (wake_factor * wake_factor) + (linear * wake_factor + constant);
 }
 
@@ -188,26 +251,34 @@ inline double jet_speed_squared(const ShipParams& params, const ForceConstants& 
 /// of the angle: the stages add it after the rest (it comes last in the chain of a stage).
 /// u_R^2 = epsilon^2 |eta wash|wash| + (1 - eta) u_P|u_P|| enters U_R directly, so the two
 /// square roots of u_R and U_R do not wait on each other.
+template <class T>
 [[gnu::always_inline]]
-inline double rudder_lift(const ShipParams& params, const PropellerInflow& in,
-                          const SinCos& delta, double thrust_N, double jet_squared_m2ps2) {
+inline T rudder_lift(const ShipParams& params, const BasicPropellerInflow<T>& in,
+                     const BasicSinCos<T>& delta, T thrust_N, T jet_squared_m2ps2) {
   const RudderParams& R = params.rudder;
-  const double u_P = in.u_P_mps;
+  const T u_P = in.u_P_mps;
   // propeller wash from the thrust loading (MMG eq. 29,
   // with 8 K_T/(pi J^2) = 8T/(rho pi D^2 u_P^2)): (1 - kappa) u_P + kappa jet
-  double wash = u_P;
-  if (thrust_N > 0.0) wash = (1.0 - R.kappa) * u_P + R.kappa * std::sqrt(jet_squared_m2ps2);
-  const double signed_square = R.eta * wash * std::abs(wash) + (1.0 - R.eta) * u_P * std::abs(u_P);
-  const double square = std::abs(signed_square);
+  T wash = u_P;
+  if constexpr (kLanes<T>) {
+    // both lanes' square roots at once; a lane without thrust keeps u_P (and may have taken the
+    // root of a negative jet^2, which it discards)
+    wash = select(thrust_N > 0.0, (1.0 - R.kappa) * u_P + R.kappa * sqrt_of(jet_squared_m2ps2),
+                  u_P);
+  } else {
+    if (thrust_N > 0.0) wash = (1.0 - R.kappa) * u_P + R.kappa * std::sqrt(jet_squared_m2ps2);
+  }
+  const T signed_square = R.eta * wash * abs_of(wash) + (1.0 - R.eta) * u_P * abs_of(u_P);
+  const T square = abs_of(signed_square);
   // lateral inflow with flow straightening by the sign of beta_R = beta - l'_R r' (MMG eq. 30):
   // v_R = U gamma_R beta_R = gamma_R (U beta - l_R r)
-  const double U_beta_R = in.speed_mps * in.beta_rad - R.l_R_dash * params.length_pp_m * in.r_radps;
-  const double gamma_R = U_beta_R < 0.0 ? R.gamma_R_minus : R.gamma_R_plus;
-  const double v_R = gamma_R * U_beta_R;
-  const double U_R = std::sqrt(R.epsilon * R.epsilon * square + v_R * v_R);
+  const T U_beta_R = in.speed_mps * in.beta_rad - R.l_R_dash * params.length_pp_m * in.r_radps;
+  const T gamma_R = select(U_beta_R < 0.0, R.gamma_R_minus, R.gamma_R_plus);
+  const T v_R = gamma_R * U_beta_R;
+  const T U_R = sqrt_of(R.epsilon * R.epsilon * square + v_R * v_R);
   // U_R^2 sin(alpha_R), alpha_R = delta - atan(v_R/u_R) (eq. 27-28), with u_R = epsilon sqrt;
   // epsilon sin(delta) and v_R cos(delta) are ready before the square root
-  const double root = std::copysign(std::sqrt(square), signed_square);
+  const T root = copysign_of(sqrt_of(square), signed_square);
   return U_R * (root * (R.epsilon * delta.sin) - v_R * delta.cos);
 }
 
@@ -228,44 +299,62 @@ inline Wrench rudder_from_inflow(const ShipParams& params, const ForceConstants&
 }
 
 /// Propeller wrench (thrust less deduction, side force) for a given thrust, as propeller_force().
+template <class T>
 [[gnu::always_inline]]
-inline Wrench propeller_wrench(const ShipParams& params, double thrust_N) {
+inline WrenchOf<T> propeller_wrench(const ShipParams& params, T thrust_N) {
   const PropellerParams& p = params.propeller;
   // a right-handed propeller running ahead pushes the stern to starboard
   const double side_sign = p.right_handed ? 1.0 : -1.0;
-  const double Y_P = side_sign * p.side_force_ratio * thrust_N;
+  const T Y_P = side_sign * p.side_force_ratio * thrust_N;
   return {(1.0 - p.t_P) * thrust_N, Y_P, Y_P * params.derived.x_P_m};
 }
 
 /// Hull wrench (MMG eq. 10 in the form of HullCoefficients), as hull_force(); `speed_mps` and
-/// `inv_speed_spm` are sqrt(u^2 + v^2) and its inverse (any value at rest).
+/// `inv_speed_spm` are sqrt(u^2 + v^2) and its inverse (any value at rest). The lanes leave
+/// rest to the scalar code.
+template <class T, class F>
+[[gnu::always_inline]]
+inline WrenchOf<T> hull_wrench(const ShipParams& params, const BasicHullCoefficients<T>& k,
+                               T u_mps, T v_mps, T r_radps, T speed_mps, T inv_speed_spm,
+                               F& fallback) {
+  // the reference speed never falls below r L, so r' stays within [-1, 1] at low speed
+  T U = speed_mps;
+  T inv_U = inv_speed_spm;
+  const T yaw_speed = abs_of(r_radps) * params.length_pp_m;
+  if constexpr (kLanes<T>) {
+    const Mask2 yawing = yaw_speed > speed_mps;
+    U = select(yawing, yaw_speed, U);
+    inv_U = select(yawing, 1.0 / yaw_speed, inv_U);
+  } else {
+    if (yaw_speed > speed_mps) {
+      U = yaw_speed;
+      inv_U = 1.0 / U;
+    }
+  }
+  if (rare(U < kHullRestSpeed_mps, fallback)) return {};
+  // sign of the motion along the hull: +1 ahead, -1 astern, blended near pure sway
+  const T ahead = clamp_of(u_mps * inv_U * (1.0 / kAsternBlend), -1.0, 1.0);
+  const T v = v_mps;
+  const T r = r_radps;
+  const T v2 = v * v;
+  const T r2 = r * r;
+  // surge drag terms and the u-odd terms Y'_r, N'_v follow the motion sign
+  const T v4_over_U2 = v2 * v2 * inv_U * inv_U;
+  const T X =
+      ahead * (-k.R0 * U * U + k.Xvv * v2 + k.Xrr * r2 + k.Xvvvv * v4_over_U2) + k.Xvr * v * r;
+  const T Y = U * (k.Yv * v + ahead * k.Yr * r) +
+              inv_U * (v2 * (k.Yvvv * v + k.Yvvr * r) + r2 * (k.Yvrr * v + k.Yrrr * r));
+  const T N = U * (ahead * k.Nv * v + k.Nr * r) +
+              inv_U * (v2 * (k.Nvvv * v + k.Nvvr * r) + r2 * (k.Nvrr * v + k.Nrrr * r));
+  return {X, Y, N};
+}
+
+/// hull_wrench() of one ship.
 [[gnu::always_inline]]
 inline Wrench hull_wrench(const ShipParams& params, const HullCoefficients& k, double u_mps,
                           double v_mps, double r_radps, double speed_mps, double inv_speed_spm) {
-  // the reference speed never falls below r L, so r' stays within [-1, 1] at low speed
-  double U = speed_mps;
-  double inv_U = inv_speed_spm;
-  const double yaw_speed = std::abs(r_radps) * params.length_pp_m;
-  if (yaw_speed > speed_mps) {
-    U = yaw_speed;
-    inv_U = 1.0 / U;
-  }
-  if (U < kHullRestSpeed_mps) return {};
-  // sign of the motion along the hull: +1 ahead, -1 astern, blended near pure sway
-  const double ahead = std::clamp(u_mps * inv_U * (1.0 / kAsternBlend), -1.0, 1.0);
-  const double v = v_mps;
-  const double r = r_radps;
-  const double v2 = v * v;
-  const double r2 = r * r;
-  // surge drag terms and the u-odd terms Y'_r, N'_v follow the motion sign
-  const double v4_over_U2 = v2 * v2 * inv_U * inv_U;
-  const double X =
-      ahead * (-k.R0 * U * U + k.Xvv * v2 + k.Xrr * r2 + k.Xvvvv * v4_over_U2) + k.Xvr * v * r;
-  const double Y = U * (k.Yv * v + ahead * k.Yr * r) +
-                   inv_U * (v2 * (k.Yvvv * v + k.Yvvr * r) + r2 * (k.Yvrr * v + k.Yrrr * r));
-  const double N = U * (ahead * k.Nv * v + k.Nr * r) +
-                   inv_U * (v2 * (k.Nvvv * v + k.Nvvr * r) + r2 * (k.Nvrr * v + k.Nrrr * r));
-  return {X, Y, N};
+  NoFallback scalar;
+  return hull_wrench(params, k, u_mps, v_mps, r_radps, speed_mps, inv_speed_spm, scalar);
 }
 
 }  // namespace lastmile::sim::detail

@@ -266,4 +266,143 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   state.psi_rad = core::wrap_two_pi(state.psi_rad);
 }
 
+namespace {
+
+using detail::Lanes2;
+
+// Two ships' continuous state and actuator positions, one per lane (the part of step()'s stage
+// state that the lanes carry: no anchor, no heave, pitch and roll)
+struct PairState {
+  Lanes2 north_m, east_m, psi_rad, u_mps, v_mps, r_radps;
+  Lanes2 delta_rad, n_rps, pitch_ratio;
+};
+
+PairState pair_state(const ShipState& a, const ShipState& b) {
+  return {{a.north_m, b.north_m},     {a.east_m, b.east_m},   {a.psi_rad, b.psi_rad},
+          {a.u_mps, b.u_mps},         {a.v_mps, b.v_mps},     {a.r_radps, b.r_radps},
+          {a.delta_rad, b.delta_rad}, {a.n_rps, b.n_rps},     {a.pitch_ratio, b.pitch_ratio}};
+}
+
+// set_continuous() on each lane, without extras
+[[gnu::always_inline]]
+inline void set_continuous(PairState& s, const PairState& base,
+                           const detail::BasicMotionRates<Lanes2>& k, double h) {
+  s.north_m = base.north_m + h * k.north_mps;
+  s.east_m = base.east_m + h * k.east_mps;
+  s.psi_rad = base.psi_rad + h * k.psi_radps;
+  s.u_mps = base.u_mps + h * k.u_mps2;
+  s.v_mps = base.v_mps + h * k.v_mps2;
+  s.r_radps = base.r_radps + h * k.r_radps2;
+}
+
+// interpolate_actuators() on each lane (the lanes' ships have no thrusters running)
+[[gnu::always_inline]]
+inline void interpolate_actuators(PairState& s, const PairState& start, const PairState& end,
+                                  double c) {
+  s.delta_rad = start.delta_rad + c * (end.delta_rad - start.delta_rad);
+  s.n_rps = start.n_rps + c * (end.n_rps - start.n_rps);
+  s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
+}
+
+// whether step() of this ship over this step needs nothing that the lanes leave out: heave,
+// pitch and roll (waves, or motion decaying), the anchor, tug or other point forces and
+// running thrusters (`end`: the state after advance_actuators())
+bool lanes_can_step(const ShipParams& params, const ShipState& state, const ShipState& end,
+                    const ShipControls& controls, const EnvSample& env) {
+  const std::size_t wave_terms = env.wave_excitation != nullptr ? env.wave_excitation->count : 0;
+  const bool thrusters = params.bow_thruster.present || params.stern_thruster.present;
+  return seakeeping_at_rest(wave_terms, state.seakeeping) && !state.anchor_deployed &&
+         !end.anchor_deployed && controls.point_force_count == 0 &&
+         !(thrusters && (state.bow_thrust_ratio != 0.0 || state.stern_thrust_ratio != 0.0 ||
+                         end.bow_thrust_ratio != 0.0 || end.stern_thrust_ratio != 0.0));
+}
+
+}  // namespace
+
+bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
+               const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
+               const EnvSample& env_b, double dt_s) {
+  ShipState end_a = a;
+  ShipState end_b = b;
+  advance_actuators(params, end_a, controls_a, dt_s);
+  advance_actuators(params, end_b, controls_b, dt_s);
+  const auto each_alone = [&] {
+    step(params, a, controls_a, env_a, dt_s, Integrator::rk4);
+    step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
+    return false;
+  };
+  if (!lanes_can_step(params, a, end_a, controls_a, env_a) ||
+      !lanes_can_step(params, b, end_b, controls_b, env_b)) {
+    return each_alone();
+  }
+  // step_environment() keeps one ship's worth per parameters: the first one copied
+  const detail::StepEnvironment step_env_a = detail::step_environment(params, env_a);
+  const detail::StepEnvironment& step_env_b = detail::step_environment(params, env_b);
+  const detail::BasicStepEnvironment<Lanes2> step_env = detail::zip(step_env_a, step_env_b);
+  const Lanes2 wind_speed_mps(env_a.wind_speed_mps, env_b.wind_speed_mps);
+  const PairState start = pair_state(a, b);
+  const PairState end = pair_state(end_a, end_b);
+  const SinCos trig_a = phase_sin_cos(a.psi_rad);
+  const SinCos trig_b = phase_sin_cos(b.psi_rad);
+  const detail::BasicSinCos<Lanes2> start_heading{{trig_a.sin, trig_b.sin},
+                                                  {trig_a.cos, trig_b.cos}};
+  StageRudder rudder_a(params, step_env_a.forces, a.delta_rad);
+  StageRudder rudder_b(params, step_env_b.forces, b.delta_rad);
+  const DerivedShipConstants& c = params.derived;
+  detail::LaneFallback fallback;
+  PairState state = start;
+  // step()'s derivatives_at() on both lanes
+  const auto rates = [&]() __attribute__((always_inline)) {
+    const detail::BasicSinCos<Lanes2> heading =
+        detail::rotate(start_heading, state.psi_rad - start.psi_rad);
+    const detail::BasicRudderAngle<Lanes2> rudder =
+        detail::zip(rudder_a.at(state.delta_rad[0]), rudder_b.at(state.delta_rad[1]));
+    const detail::BasicStageForces<Lanes2> forces = detail::stage_forces(
+        params, step_env, wind_speed_mps, state.u_mps, state.v_mps, state.r_radps,
+        state.n_rps, state.pitch_ratio, heading.cos, heading.sin, rudder.trig, fallback);
+    return detail::motion_rates(c, forces.wrench, forces.lift, rudder, state.u_mps,
+                                state.v_mps, state.r_radps, heading.cos, heading.sin,
+                                step_env.current_north_mps, step_env.current_east_mps);
+  };
+  // step()'s RK4, stage by stage
+  const detail::BasicMotionRates<Lanes2> k1 = rates();
+  set_continuous(state, start, k1, 0.5 * dt_s);
+  interpolate_actuators(state, start, end, 0.5);
+  const detail::BasicMotionRates<Lanes2> k2 = rates();
+  set_continuous(state, start, k2, 0.5 * dt_s);
+  const detail::BasicMotionRates<Lanes2> k3 = rates();
+  set_continuous(state, start, k3, dt_s);
+  interpolate_actuators(state, start, end, 1.0);
+  const detail::BasicMotionRates<Lanes2> k4 = rates();
+  if (fallback.taken) return each_alone();
+  constexpr double w1 = 1.0 / 6.0;
+  constexpr double w2 = 2.0 / 6.0;
+  const auto sum = [](Lanes2 x1, Lanes2 x2, Lanes2 x3, Lanes2 x4) {
+    return (x1 + x4) * w1 + (x2 + x3) * w2;
+  };
+  detail::BasicMotionRates<Lanes2> k;
+  k.north_mps = sum(k1.north_mps, k2.north_mps, k3.north_mps, k4.north_mps);
+  k.east_mps = sum(k1.east_mps, k2.east_mps, k3.east_mps, k4.east_mps);
+  k.psi_radps = sum(k1.psi_radps, k2.psi_radps, k3.psi_radps, k4.psi_radps);
+  k.u_mps2 = sum(k1.u_mps2, k2.u_mps2, k3.u_mps2, k4.u_mps2);
+  k.v_mps2 = sum(k1.v_mps2, k2.v_mps2, k3.v_mps2, k4.v_mps2);
+  k.r_radps2 = sum(k1.r_radps2, k2.r_radps2, k3.r_radps2, k4.r_radps2);
+  set_continuous(state, start, k, dt_s);
+  // back into the ships' states, as step() leaves them
+  int lane = 0;
+  for (ShipState* ship : {&a, &b}) {
+    const ShipState& ship_end = lane == 0 ? end_a : end_b;
+    const ShipState ship_start = *ship;
+    ship->north_m = state.north_m[lane];
+    ship->east_m = state.east_m[lane];
+    ship->psi_rad = core::wrap_two_pi(state.psi_rad[lane]);
+    ship->u_mps = state.u_mps[lane];
+    ship->v_mps = state.v_mps[lane];
+    ship->r_radps = state.r_radps[lane];
+    interpolate_actuators(*ship, ship_start, ship_end, 1.0);
+    ++lane;
+  }
+  return true;
+}
+
 }  // namespace lastmile::sim

@@ -14,13 +14,24 @@
 namespace lastmile::sim::detail {
 
 /// Blendermann wind coefficients for one air density (see wind_force()).
-struct WindConstants {
-  double X_kgpm = 0.0;        ///< 0.5 rho_air CD_l A_F [kg/m]
-  double Y_kgpm = 0.0;        ///< 0.5 rho_air CD_t A_L [kg/m]
-  double cross = 0.0;         ///< 2 delta (1 - CD_l / CD_t): D V^4 = V^4 - cross x^2 y^2 [-]
-  double centroid_m = 0.0;    ///< s_L [m]
-  double lever_shift_m = 0.0; ///< 0.09 L_oa [m]
+template <class T>
+struct BasicWindConstants {
+  T X_kgpm = 0.0;         ///< 0.5 rho_air CD_l A_F [kg/m]
+  T Y_kgpm = 0.0;         ///< 0.5 rho_air CD_t A_L [kg/m]
+  T cross = 0.0;          ///< 2 delta (1 - CD_l / CD_t): D V^4 = V^4 - cross x^2 y^2 [-]
+  T centroid_m = 0.0;     ///< s_L [m]
+  T lever_shift_m = 0.0;  ///< 0.09 L_oa [m]
 };
+using WindConstants = BasicWindConstants<double>;
+
+/// Two ships' WindConstants, one per lane.
+inline BasicWindConstants<Lanes2> zip(const WindConstants& a, const WindConstants& b) {
+  return {{a.X_kgpm, b.X_kgpm},
+          {a.Y_kgpm, b.Y_kgpm},
+          {a.cross, b.cross},
+          {a.centroid_m, b.centroid_m},
+          {a.lever_shift_m, b.lever_shift_m}};
+}
 
 /// The WindConstants of a ship at air density `air_density_kgpm3`.
 WindConstants wind_constants(const WindParams& wind, double air_density_kgpm3);
@@ -35,18 +46,32 @@ struct AnchorPull {
 
 /// What derivatives() needs from the environment and the ship that does not change with the
 /// state: computed once per step by the integrator (the environment sample is the same for all
-/// stages of a step, only its time moves), once per call by derivatives().
-struct StepEnvironment {
-  ShallowWaterFactors shallow;     ///< shallow_water_factors() at the sample's depth
-  ForceConstants forces;           ///< hull, propeller and rudder constants at depth and density
-  WindConstants wind_constants;    ///< wind coefficients at the sample's air density
-  double current_north_mps = 0.0;  ///< current over ground, north [m/s]
-  double current_east_mps = 0.0;   ///< current over ground, east [m/s]
-  double wind_cos_from = 1.0;      ///< cos of the true wind direction (from) [-]
-  double wind_sin_from = 0.0;      ///< sin of the true wind direction (from) [-]
-  bool wind = false;               ///< the ship has wind areas (else no wind force at all)
-  bool thrusters = false;          ///< a tunnel thruster is fitted
+/// stages of a step, only its time moves), once per call by derivatives(). Per lane for Lanes2
+/// (two ships with the same parameters: the flags are the parameters').
+template <class T>
+struct BasicStepEnvironment {
+  BasicForceConstants<T> forces;        ///< hull, propeller and rudder constants at depth, density
+  BasicWindConstants<T> wind_constants; ///< wind coefficients at the sample's air density
+  T current_north_mps = 0.0;            ///< current over ground, north [m/s]
+  T current_east_mps = 0.0;             ///< current over ground, east [m/s]
+  T wind_cos_from = 1.0;                ///< cos of the true wind direction (from) [-]
+  T wind_sin_from = 0.0;                ///< sin of the true wind direction (from) [-]
+  bool wind = false;                    ///< the ship has wind areas (else no wind force at all)
+  bool thrusters = false;               ///< a tunnel thruster is fitted
 };
+using StepEnvironment = BasicStepEnvironment<double>;
+
+/// Two ships' StepEnvironments (of the same parameters), one per lane.
+inline BasicStepEnvironment<Lanes2> zip(const StepEnvironment& a, const StepEnvironment& b) {
+  return {zip(a.forces, b.forces),
+          zip(a.wind_constants, b.wind_constants),
+          {a.current_north_mps, b.current_north_mps},
+          {a.current_east_mps, b.current_east_mps},
+          {a.wind_cos_from, b.wind_cos_from},
+          {a.wind_sin_from, b.wind_sin_from},
+          a.wind,
+          a.thrusters};
+}
 
 /// The state-independent part of the environment for derivatives_with_heading(). The last
 /// ones computed on this thread are kept (several ships' worth, each with the exact inputs it
@@ -61,39 +86,63 @@ inline constexpr double kCalmAir_mps = 1e-9;
 /// With V the apparent wind speed and gamma its angle off the bow, cos(gamma) = -air_x / V and
 /// sin(gamma) = -air_y / V, so X = X_kgpm air_x V / D, Y = Y_kgpm air_y V / D with
 /// D = 1 - cross air_x^2 air_y^2 / V^4: one square root and one division, no angle.
+/// For double or Lanes2 (the lanes leave calm air to the scalar code).
+template <class T, class F>
 [[gnu::always_inline]]
-inline Wrench wind_from_air(const WindConstants& w, double air_x, double air_y) {
-  const double V2 = air_x * air_x + air_y * air_y;
-  if (V2 < kCalmAir_mps * kCalmAir_mps) return {};
-  const double V = std::sqrt(V2);
+inline WrenchOf<T> wind_from_air(const BasicWindConstants<T>& w, T air_x, T air_y, F& fallback) {
+  const T V2 = air_x * air_x + air_y * air_y;
+  if (rare(V2 < kCalmAir_mps * kCalmAir_mps, fallback)) return {};
+  const T V = sqrt_of(V2);
   // E = D V^4; with inv = 1 / (V E): V / D = V^6 inv and 1 / V = E inv
-  const double E = V2 * V2 - w.cross * (air_x * air_x) * (air_y * air_y);
-  const double inv = 1.0 / (V * E);
-  const double V_over_D = V2 * V2 * V2 * inv;
-  const double X = w.X_kgpm * air_x * V_over_D;
-  const double Y = w.Y_kgpm * air_y * V_over_D;
+  const T E = V2 * V2 - w.cross * (air_x * air_x) * (air_y * air_y);
+  const T inv = 1.0 / (V * E);
+  const T V_over_D = V2 * V2 * V2 * inv;
+  const T X = w.X_kgpm * air_x * V_over_D;
+  const T Y = w.Y_kgpm * air_y * V_over_D;
   // the centre of effort moves aft from head to stern wind: s_L + 0.09 L_oa cos(gamma)
-  const double lever = w.centroid_m - w.lever_shift_m * air_x * E * inv;
+  const T lever = w.centroid_m - w.lever_shift_m * air_x * E * inv;
   return {X, Y, Y * lever};
 }
 
-/// wind_force() with the heading's cosine and sine already known (the true wind direction
-/// relative to the bow by angle addition instead of libm).
+/// wind_from_air() of one ship.
 [[gnu::always_inline]]
-inline Wrench wind_force_with_heading(const EnvSample& env, const StepEnvironment& step_env,
-                                      double cos_psi, double sin_psi, double u_ground_mps,
-                                      double v_ground_mps) {
+inline Wrench wind_from_air(const WindConstants& w, double air_x, double air_y) {
+  NoFallback scalar;
+  return wind_from_air(w, air_x, air_y, scalar);
+}
+
+/// wind_force() with the heading's cosine and sine already known (the true wind direction
+/// relative to the bow by angle addition instead of libm), for the true wind speed
+/// `wind_speed_mps` of the sample (of each lane's).
+template <class T, class F>
+[[gnu::always_inline]]
+inline WrenchOf<T> wind_force_with_heading(const BasicStepEnvironment<T>& step_env,
+                                           T wind_speed_mps, T cos_psi, T sin_psi,
+                                           T u_ground_mps, T v_ground_mps, F& fallback) {
   if (!step_env.wind) return {};
-  double air_x = -u_ground_mps;
-  double air_y = -v_ground_mps;
-  if (env.wind_speed_mps != 0.0) {
+  T air_x = -u_ground_mps;
+  T air_y = -v_ground_mps;
+  // the true wind added to the apparent wind of the own motion
+  const auto add_true_wind = [&](T& x, T& y) __attribute__((always_inline)) {
     // cos and sin of (wind_from - psi) by angle addition
-    const double cos_rel = step_env.wind_cos_from * cos_psi + step_env.wind_sin_from * sin_psi;
-    const double sin_rel = step_env.wind_sin_from * cos_psi - step_env.wind_cos_from * sin_psi;
-    air_x -= env.wind_speed_mps * cos_rel;
-    air_y -= env.wind_speed_mps * sin_rel;
+    const T cos_rel = step_env.wind_cos_from * cos_psi + step_env.wind_sin_from * sin_psi;
+    const T sin_rel = step_env.wind_sin_from * cos_psi - step_env.wind_cos_from * sin_psi;
+    x -= wind_speed_mps * cos_rel;
+    y -= wind_speed_mps * sin_rel;
+  };
+  if constexpr (kLanes<T>) {
+    const Mask2 blowing = wind_speed_mps != 0.0;
+    if (any(blowing)) {
+      T x = air_x;
+      T y = air_y;
+      add_true_wind(x, y);
+      air_x = select(blowing, x, air_x);
+      air_y = select(blowing, y, air_y);
+    }
+  } else {
+    if (wind_speed_mps != 0.0) add_true_wind(air_x, air_y);
   }
-  return wind_from_air(step_env.wind_constants, air_x, air_y);
+  return wind_from_air(step_env.wind_constants, air_x, air_y, fallback);
 }
 
 /// Chain pull at heading cos/sin already computed.
@@ -112,8 +161,9 @@ inline SeakeepingState seakeeping_rates(const SeakeepingExcitation& waves,
 
 /// The accelerations (du/dt, dv/dt, dr/dt in the fields X, Y, N) that the wrench f gives the
 /// hull with its added masses and x_G (MMG standard eq. 4 without the velocity terms).
+template <class W>
 [[gnu::always_inline]]
-inline Wrench accelerations(const DerivedShipConstants& c, const Wrench& f) {
+inline W accelerations(const DerivedShipConstants& c, const W& f) {
   return {f.X_N * c.inv_m_plus_m_x_kg,
           (c.izz_total_kgm2 * f.Y_N - c.m_x_G_kgm * f.N_Nm) * c.inv_sway_yaw_det,
           (c.m_plus_m_y_kg * f.N_Nm - c.m_x_G_kgm * f.Y_N) * c.inv_sway_yaw_det};
@@ -121,16 +171,103 @@ inline Wrench accelerations(const DerivedShipConstants& c, const Wrench& f) {
 
 /// A rudder angle as the stages use it: its sin_cos_rudder() and the accelerations() of its
 /// rudder_wrench_per_lift() (what one unit of rudder_lift() adds to du/dt, dv/dt, dr/dt).
-struct RudderAngle {
-  SinCos trig;            ///< sine and cosine of the angle
-  Wrench accel_per_lift;  ///< accelerations per unit of rudder_lift() [m/s^2, m/s^2, rad/s^2 per m^2/s^2]
+template <class T>
+struct BasicRudderAngle {
+  BasicSinCos<T> trig;         ///< sine and cosine of the angle
+  WrenchOf<T> accel_per_lift;  ///< accelerations per unit of rudder_lift() [m/s^2, m/s^2, rad/s^2 per m^2/s^2]
 };
+using RudderAngle = BasicRudderAngle<double>;
+
+/// Two ships' RudderAngles, one per lane.
+inline BasicRudderAngle<Lanes2> zip(const RudderAngle& a, const RudderAngle& b) {
+  return {{{a.trig.sin, b.trig.sin}, {a.trig.cos, b.trig.cos}},
+          {{a.accel_per_lift.X_N, b.accel_per_lift.X_N},
+           {a.accel_per_lift.Y_N, b.accel_per_lift.Y_N},
+           {a.accel_per_lift.N_Nm, b.accel_per_lift.N_Nm}}};
+}
 
 /// The RudderAngle of delta_rad for a ship with the step's force constants.
 inline RudderAngle rudder_angle(const ShipParams& params, const ForceConstants& c,
                                 double delta_rad) {
   const SinCos trig = sin_cos_rudder(delta_rad);
   return {trig, accelerations(params.derived, rudder_wrench_per_lift(c, trig))};
+}
+
+/// The forces of a stage that every ship has: hull, propeller and wind (without the rudder's,
+/// which enters the rates through its lift), for the through-water motion u, v, r and the
+/// shaft; for double or Lanes2.
+template <class T>
+struct BasicStageForces {
+  WrenchOf<T> wrench;  ///< hull, propeller and wind, body frame, about midship
+  T lift = 0.0;        ///< rudder_lift() [m^2/s^2]
+};
+
+/// The BasicStageForces at heading cos_psi, sin_psi (and the rudder angle's sine and cosine) of
+/// a ship with the step environment `step_env` and the true wind speed `wind_speed_mps`.
+template <class T, class F>
+[[gnu::always_inline]]
+inline BasicStageForces<T> stage_forces(const ShipParams& params,
+                                        const BasicStepEnvironment<T>& step_env,
+                                        T wind_speed_mps, T u, T v, T r, T n_rps, T pitch_ratio,
+                                        T cos_psi, T sin_psi, const BasicSinCos<T>& rudder_trig,
+                                        F& fallback) {
+  // hydrodynamic forces on the through-water motion
+  const BasicForceConstants<T>& k = step_env.forces;
+  const BasicPropellerInflow<T> inflow = propeller_inflow(params, u, v, r, fallback);
+  const BasicThrustPolynomial<T> shaft =
+      thrust_polynomial(params.propeller, n_rps, pitch_ratio, fallback);
+  const T thrust = thrust_from_inflow(params, k, inflow.u_P_mps, shaft);
+  BasicStageForces<T> out;
+  out.lift = rudder_lift(params, inflow, rudder_trig, thrust,
+                         jet_speed_squared(params, k, u, inflow.wake_factor, shaft));
+  out.wrench = hull_wrench(params, k.hull, u, v, r, inflow.speed_mps, inflow.inv_speed_spm,
+                           fallback) +
+               propeller_wrench(params, thrust);
+  if (step_env.wind) {
+    // the wind on the motion over ground: through the water plus the current, in B
+    const T current_u =
+        cos_psi * step_env.current_north_mps + sin_psi * step_env.current_east_mps;
+    const T current_v =
+        -sin_psi * step_env.current_north_mps + cos_psi * step_env.current_east_mps;
+    out.wrench = out.wrench + wind_force_with_heading(step_env, wind_speed_mps, cos_psi, sin_psi,
+                                                      u + current_u, v + current_v, fallback);
+  }
+  return out;
+}
+
+/// The rates of the pose and the through-water velocities; for double or Lanes2.
+template <class T>
+struct BasicMotionRates {
+  T north_mps = 0.0;   ///< over ground [m/s]
+  T east_mps = 0.0;    ///< over ground [m/s]
+  T psi_radps = 0.0;   ///< [rad/s]
+  T u_mps2 = 0.0;      ///< [m/s^2]
+  T v_mps2 = 0.0;      ///< [m/s^2]
+  T r_radps2 = 0.0;    ///< [rad/s^2]
+};
+
+/// MMG standard eq. 4 about midship, with the x_G coupling, for the wrench f of every force but
+/// the rudder's, and the kinematics over ground (the current `current_n`, `current_e`, frame N).
+/// Linear in the forces, so the rudder's, the last force of a stage to be known, enters through
+/// its own accelerations per unit lift.
+template <class T>
+[[gnu::always_inline]]
+inline BasicMotionRates<T> motion_rates(const DerivedShipConstants& c, const WrenchOf<T>& f,
+                                        T lift, const BasicRudderAngle<T>& rudder, T u, T v,
+                                        T r, T cos_psi, T sin_psi, T current_n, T current_e) {
+  const WrenchOf<T> inertial{c.m_plus_m_y_kg * v * r + c.m_x_G_kgm * r * r,
+                             -c.m_plus_m_x_kg * u * r, -c.m_x_G_kgm * u * r};
+  const WrenchOf<T> a = accelerations(c, f + inertial);
+  const WrenchOf<T>& a_rudder = rudder.accel_per_lift;
+  BasicMotionRates<T> dot;
+  dot.u_mps2 = a.X_N + lift * a_rudder.X_N;
+  dot.v_mps2 = a.Y_N + lift * a_rudder.Y_N;
+  dot.r_radps2 = a.N_Nm + lift * a_rudder.N_Nm;
+  // kinematics over ground
+  dot.north_mps = cos_psi * u - sin_psi * v + current_n;
+  dot.east_mps = sin_psi * u + cos_psi * v + current_e;
+  dot.psi_radps = r;
+  return dot;
 }
 
 /// derivatives() with the heading's cosine and sine, sin_cos_rudder() of the rudder angle and
@@ -147,29 +284,12 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
                                          const WavePhases* wave_phases, double cos_psi,
                                          double sin_psi, const RudderAngle& rudder) {
   const double u = state.u_mps;
-  const double v = state.v_mps;
-  const double r = state.r_radps;
-  // current over ground, in N and in B
-  const double current_n = step_env.current_north_mps;
-  const double current_e = step_env.current_east_mps;
-  const double current_u = cos_psi * current_n + sin_psi * current_e;
-  const double current_v = -sin_psi * current_n + cos_psi * current_e;
-
-  // hydrodynamic forces on the through-water motion
-  const ForceConstants& k = step_env.forces;
-  const PropellerInflow inflow = propeller_inflow(params, u, v, r);
-  const ThrustPolynomial shaft = thrust_polynomial(params.propeller, state.n_rps,
-                                                   state.pitch_ratio);
-  const double thrust = thrust_from_inflow(params, k, inflow.u_P_mps, shaft);
-  const double lift = rudder_lift(params, inflow, rudder.trig, thrust,
-                                  jet_speed_squared(params, k, u, inflow.wake_factor, shaft));
-  Wrench f = hull_wrench(params, k.hull, u, v, r, inflow.speed_mps, inflow.inv_speed_spm) +
-             propeller_wrench(params, thrust);
+  NoFallback scalar;
+  const BasicStageForces<double> forces =
+      stage_forces(params, step_env, env.wind_speed_mps, u, state.v_mps, state.r_radps,
+                   state.n_rps, state.pitch_ratio, cos_psi, sin_psi, rudder.trig, scalar);
+  Wrench f = forces.wrench;
   // everything else, skipped cheaply where the ship or the controls have none of it
-  if (step_env.wind) {
-    f = f + wind_force_with_heading(env, step_env, cos_psi, sin_psi, u + current_u,
-                                    v + current_v);
-  }
   if (step_env.thrusters && (state.bow_thrust_ratio != 0.0 || state.stern_thrust_ratio != 0.0)) {
     f = f + thruster_force(params, u, state.bow_thrust_ratio, state.stern_thrust_ratio);
   }
@@ -179,22 +299,17 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
     anchor = anchor_pull(params, state, env.depth_m, cos_psi, sin_psi);
     f = f + anchor.wrench;
   }
-
-  // MMG standard eq. 4 about midship, with the x_G coupling; linear in the forces, so the
-  // rudder's wrench, the last force of a stage to be known, enters through its own accelerations
   const DerivedShipConstants& c = params.derived;
-  const Wrench inertial{c.m_plus_m_y_kg * v * r + c.m_x_G_kgm * r * r, -c.m_plus_m_x_kg * u * r,
-                        -c.m_x_G_kgm * u * r};
-  const Wrench a = accelerations(c, f + inertial);
-  const Wrench& a_rudder = rudder.accel_per_lift;
+  const BasicMotionRates<double> m =
+      motion_rates(c, f, forces.lift, rudder, u, state.v_mps, state.r_radps, cos_psi, sin_psi,
+                   step_env.current_north_mps, step_env.current_east_mps);
   StateDot dot;
-  dot.u_mps2 = a.X_N + lift * a_rudder.X_N;
-  dot.v_mps2 = a.Y_N + lift * a_rudder.Y_N;
-  dot.r_radps2 = a.N_Nm + lift * a_rudder.N_Nm;
-  // kinematics over ground
-  dot.north_mps = cos_psi * u - sin_psi * v + current_n;
-  dot.east_mps = sin_psi * u + cos_psi * v + current_e;
-  dot.psi_radps = r;
+  dot.u_mps2 = m.u_mps2;
+  dot.v_mps2 = m.v_mps2;
+  dot.r_radps2 = m.r_radps2;
+  dot.north_mps = m.north_mps;
+  dot.east_mps = m.east_mps;
+  dot.psi_radps = m.psi_radps;
   dot.anchor_north_mps = anchor.drag_north_mps;
   dot.anchor_east_mps = anchor.drag_east_mps;
   // heave, pitch and roll (uncoupled oscillators of seakeeping.hpp)

@@ -62,6 +62,39 @@ double steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
   return best;
 }
 
+/// Vessel-steps per second of step_pair(): two ships of the same parameters side by side, with
+/// the rudder 20 deg to either side, best of a few repetitions; `lanes` gets the share of the
+/// pair's steps that ran in the vector lanes.
+double pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
+                             double speed_mps, double& lanes, double& sink) {
+  double best = 0.0;
+  for (int rep = 0; rep < kThroughputRepetitions; ++rep) {
+    sim::ShipState state[2];
+    sim::ShipControls controls[2];
+    for (int i = 0; i < 2; ++i) {
+      state[i].u_mps = speed_mps;
+      state[i].n_rps = sim::self_propulsion_rps(ship, speed_mps, env);
+      state[i].pitch_ratio = ship.propeller.design_pitch_ratio;
+      controls[i].rps_order = state[i].n_rps;
+      controls[i].pitch_ratio_order = ship.propeller.design_pitch_ratio;
+      controls[i].rudder_order_rad = deg_to_rad(i == 0 ? 20.0 : -20.0);
+    }
+    const double dt_s = 0.05;
+    const long pair_steps = kThroughputSteps / 2;
+    long in_lanes = 0;
+    const Clock::time_point start = Clock::now();
+    for (long k = 0; k < pair_steps; ++k) {
+      if (sim::step_pair(ship, state[0], controls[0], env, state[1], controls[1], env, dt_s)) {
+        ++in_lanes;
+      }
+    }
+    best = std::max(best, static_cast<double>(2 * pair_steps) / seconds_since(start));
+    lanes = static_cast<double>(in_lanes) / static_cast<double>(pair_steps);
+    sink += state[0].north_m + state[1].north_m;
+  }
+  return best;
+}
+
 /// Wall times [ms] of the 250 s KVLCC2 model turning trial at dt = 0.01 s, sorted.
 std::vector<double> trial_times_ms(const sim::ShipParams& ship, double& sink) {
   tools::TrialConditions c;
@@ -134,6 +167,24 @@ int main(int argc, char** argv) {
         "  calm deep water:                                      %.3g vessel-steps/s"
         "   (target >= %.0e)\n",
         calm_rate, kTargetStepsPerSecond);
+    const double no_waves_rate = steps_per_second(kcs, full, sim::calm_sea(), kcs_speed_mps,
+                                                  sink);
+    double lanes = 0.0;
+    const double pair_no_waves_rate =
+        pair_steps_per_second(kcs, full, kcs_speed_mps, lanes, sink);
+    const double no_waves_lanes = lanes;
+    const double pair_calm_rate =
+        pair_steps_per_second(kcs, sim::EnvSample{}, kcs_speed_mps, lanes, sink);
+    std::printf(
+        "two ships side by side (step_pair(), vector lanes; the same bits as step()):\n"
+        "  wind, current, shallow water (h/T 1.5), no waves:     %.3g vessel-steps/s"
+        "   (%.0f %% in the lanes; %.2f times one step() at a time: %.3g)\n",
+        pair_no_waves_rate, 100.0 * no_waves_lanes, pair_no_waves_rate / no_waves_rate,
+        no_waves_rate);
+    std::printf(
+        "  calm deep water:                                      %.3g vessel-steps/s"
+        "   (%.0f %% in the lanes; %.2f times step())\n",
+        pair_calm_rate, 100.0 * lanes, pair_calm_rate / calm_rate);
     const std::vector<double> t = trial_times_ms(kvlcc2, sink);
     std::printf("%s turning trial, 35 deg rudder, 250 s at dt 0.01 s (25000 RK4 steps):\n",
                 kvlcc2.name.c_str());

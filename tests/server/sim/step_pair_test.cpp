@@ -1,0 +1,208 @@
+// step_pair(): two ships in the lanes of a vector register give the same bits as two step()s.
+
+#include <doctest/doctest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "lastmile/core/units.hpp"
+#include "lastmile/sim/integrators.hpp"
+#include "lastmile/sim/seakeeping.hpp"
+#include "lastmile/sim/waves.hpp"
+#include "manoeuvres.hpp"
+
+namespace lastmile::sim::testing {
+
+namespace {
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// the first field of `a` whose bits differ from `b`'s, or "" where none does
+std::string first_difference(const ShipState& a, const ShipState& b) {
+  const std::pair<const char*, double ShipState::*> fields[] = {
+      {"north_m", &ShipState::north_m},
+      {"east_m", &ShipState::east_m},
+      {"psi_rad", &ShipState::psi_rad},
+      {"u_mps", &ShipState::u_mps},
+      {"v_mps", &ShipState::v_mps},
+      {"r_radps", &ShipState::r_radps},
+      {"delta_rad", &ShipState::delta_rad},
+      {"n_rps", &ShipState::n_rps},
+      {"pitch_ratio", &ShipState::pitch_ratio},
+      {"bow_thrust_ratio", &ShipState::bow_thrust_ratio},
+      {"stern_thrust_ratio", &ShipState::stern_thrust_ratio},
+      {"anchor_north_m", &ShipState::anchor_north_m},
+      {"anchor_east_m", &ShipState::anchor_east_m}};
+  for (const auto& [name, field] : fields) {
+    if (!same_bits(a.*field, b.*field)) return name;
+  }
+  const std::pair<const char*, double SeakeepingState::*> motions[] = {
+      {"z_m", &SeakeepingState::z_m},         {"w_mps", &SeakeepingState::w_mps},
+      {"phi_rad", &SeakeepingState::phi_rad}, {"p_radps", &SeakeepingState::p_radps},
+      {"theta_rad", &SeakeepingState::theta_rad}, {"q_radps", &SeakeepingState::q_radps}};
+  for (const auto& [name, field] : motions) {
+    if (!same_bits(a.seakeeping.*field, b.seakeeping.*field)) return name;
+  }
+  if (a.anchor_deployed != b.anchor_deployed) return "anchor_deployed";
+  return "";
+}
+
+// one ship of a pair: its state, orders and surroundings
+struct Lane {
+  ShipState state;
+  ShipControls controls;
+  EnvSample env;
+};
+
+// runs `steps` steps of a and b by step_pair() and, beside it, of copies by two step()s,
+// comparing all bits after every step; returns how many steps the lanes took (or -1 at the
+// first difference, which it reports)
+int run_pair(const ShipParams& ship, Lane a, Lane b, int steps, double dt_s,
+             void (*change)(int, Lane&, Lane&) = nullptr) {
+  Lane alone_a = a;
+  Lane alone_b = b;
+  int lanes = 0;
+  for (int i = 0; i < steps; ++i) {
+    if (change != nullptr) {
+      change(i, a, b);
+      change(i, alone_a, alone_b);
+    }
+    if (step_pair(ship, a.state, a.controls, a.env, b.state, b.controls, b.env, dt_s)) ++lanes;
+    step(ship, alone_a.state, alone_a.controls, alone_a.env, dt_s, Integrator::rk4);
+    step(ship, alone_b.state, alone_b.controls, alone_b.env, dt_s, Integrator::rk4);
+    const std::string diff_a = first_difference(a.state, alone_a.state);
+    const std::string diff_b = first_difference(b.state, alone_b.state);
+    if (!diff_a.empty() || !diff_b.empty()) {
+      FAIL_CHECK("step " << i << ": ship a differs in '" << diff_a << "', ship b in '" << diff_b
+                         << "'");
+      return -1;
+    }
+    a.env.time_s += dt_s;
+    b.env.time_s += dt_s;
+    alone_a.env.time_s += dt_s;
+    alone_b.env.time_s += dt_s;
+  }
+  return lanes;
+}
+
+// a ship at `speed_mps` with its self-propulsion shaft, putting the rudder over to rudder_deg
+Lane turning(const ShipParams& ship, double speed_mps, double rudder_deg, const EnvSample& env) {
+  Lane lane;
+  lane.env = env;
+  lane.state = approach_state(ship, speed_mps, env);
+  lane.controls.rps_order = lane.state.n_rps;
+  lane.controls.pitch_ratio_order = lane.state.pitch_ratio;
+  lane.controls.rudder_order_rad = core::deg_to_rad(rudder_deg);
+  return lane;
+}
+
+EnvSample windy_shallow(const ShipParams& ship, double wind_kn, double wind_from_deg,
+                        double depth_over_draught) {
+  EnvSample env = calm_water(ship);
+  env.wind_speed_mps = core::kn_to_mps(wind_kn);
+  env.wind_from_rad = core::deg_to_rad(wind_from_deg);
+  env.current_speed_mps = core::kn_to_mps(1.2);
+  env.current_set_rad = core::deg_to_rad(200.0);
+  env.depth_m = depth_over_draught * ship.draft_m;
+  return env;
+}
+
+}  // namespace
+
+TEST_CASE("step_pair gives the bits of two step calls, in the lanes, for every ship") {
+  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
+                           "pilot_boat.json"}) {
+    const std::string ship_file = file;
+    CAPTURE(ship_file);
+    const ShipParams ship = load_ship(file);
+    const double speed_mps = file == std::string("kvlcc2_model.json") ? 1.179 : 5.0;
+    SUBCASE("calm deep water, rudders to either side") {
+      const Lane a = turning(ship, speed_mps, 20.0, calm_water(ship));
+      const Lane b = turning(ship, 0.8 * speed_mps, -10.0, calm_water(ship));
+      const int lanes = run_pair(ship, a, b, 1500, 0.05);
+      CHECK(lanes > 1400);
+    }
+    SUBCASE("wind, current and shallow water, different for each ship") {
+      const Lane a = turning(ship, speed_mps, 35.0, windy_shallow(ship, 25.0, 60.0, 1.5));
+      const Lane b = turning(ship, speed_mps, -35.0, windy_shallow(ship, 10.0, 300.0, 3.0));
+      const int lanes = run_pair(ship, a, b, 1500, 0.05);
+      CHECK(lanes > 1400);
+    }
+    SUBCASE("one ship in calm air, the other in wind") {
+      const Lane a = turning(ship, speed_mps, 5.0, calm_water(ship));
+      const Lane b = turning(ship, speed_mps, 5.0, windy_shallow(ship, 30.0, 90.0, 1.2));
+      const int lanes = run_pair(ship, a, b, 1000, 0.1);
+      CHECK(lanes > 900);
+    }
+  }
+}
+
+TEST_CASE("step_pair keeps in the lanes a turn so tight that r L exceeds the speed") {
+  const ShipParams ship = load_ship("kcs.json");
+  const Lane a = turning(ship, 6.0, 20.0, calm_water(ship));
+  Lane slow = turning(ship, 0.3, 35.0, calm_water(ship));
+  slow.state.r_radps = 0.01;  // r L = 2.3 m/s, and a drift angle beyond the arcsine's polynomial
+  CHECK(run_pair(ship, a, slow, 100, 0.1) == 100);
+}
+
+TEST_CASE("step_pair gives the exponential wake model the bits of step") {
+  ShipParams ship = load_ship("kvlcc2_model.json");
+  ship.propeller.wake_model = WakeModel::exponential;
+  const Lane a = turning(ship, 1.179, 35.0, calm_water(ship));
+  const Lane b = turning(ship, 1.0, -20.0, calm_water(ship));
+  CHECK(run_pair(ship, a, b, 3000, 0.01) > 2900);
+}
+
+TEST_CASE("step_pair leaves to step what the lanes do not carry, with the same bits") {
+  const ShipParams ship = load_ship("kcs.json");
+  const Lane turning_a = turning(ship, 6.0, 20.0, calm_water(ship));
+  SUBCASE("a ship at rest") {
+    Lane rest = turning(ship, 0.0, 0.0, calm_water(ship));
+    rest.state = ShipState{};
+    rest.state.pitch_ratio = ship.propeller.design_pitch_ratio;
+    rest.controls = ShipControls{};
+    CHECK(run_pair(ship, turning_a, rest, 200, 0.1) == 0);
+  }
+  SUBCASE("a crash stop: the lanes until the shaft reverses, then step") {
+    Lane stopping = turning(ship, 6.0, 0.0, calm_water(ship));
+    stopping.controls.rps_order = -stopping.state.n_rps;
+    const int lanes = run_pair(ship, turning_a, stopping, 3000, 0.1);
+    CHECK(lanes > 0);
+    CHECK(lanes < 3000);
+  }
+  SUBCASE("a tug's push") {
+    Lane pushed = turning(ship, 4.0, 0.0, calm_water(ship));
+    pushed.controls.point_force_count = 1;
+    pushed.controls.point_forces[0] = {-80.0, 16.0, 0.0, -2e5};
+    CHECK(run_pair(ship, turning_a, pushed, 300, 0.1) == 0);
+  }
+  SUBCASE("the anchor let go halfway") {
+    const Lane anchoring = turning(ship, 2.0, 0.0, windy_shallow(ship, 20.0, 90.0, 2.0));
+    const int lanes = run_pair(ship, turning_a, anchoring, 400, 0.1, [](int i, Lane& a, Lane&) {
+      a.controls.anchor_down = i >= 200;
+    });
+    CHECK(lanes == 200);
+  }
+  SUBCASE("the bow thruster") {
+    const ShipParams tug = load_ship("tug.json");
+    Lane a = turning(tug, 3.0, 10.0, calm_water(tug));
+    const Lane b = turning(tug, 3.0, -10.0, calm_water(tug));
+    a.controls.bow_thruster_order = 1.0;
+    const int lanes = run_pair(tug, a, b, 300, 0.1);
+    CHECK(lanes == (tug.bow_thruster.present ? 0 : 300));
+  }
+  SUBCASE("waves") {
+    const WaveField sea = regular_wave(1.0, 9.0, 0.5, 0.0);
+    const SeakeepingExcitation excitation =
+        seakeeping_excitation(ship.seakeeping, sea, turning_a.state.u_mps, 0.3);
+    Lane in_waves = turning(ship, 6.0, 10.0, calm_water(ship));
+    in_waves.env.wave_excitation = &excitation;
+    CHECK(run_pair(ship, turning_a, in_waves, 300, 0.1) == 0);
+  }
+}
+
+}  // namespace lastmile::sim::testing
