@@ -8,6 +8,7 @@
 #include "lastmile/core/angles.hpp"
 #include "lastmile/sim/waves.hpp"
 #include "model_detail.hpp"
+#include "seakeeping_kernels.hpp"
 
 namespace lastmile::sim {
 
@@ -16,6 +17,17 @@ namespace {
 // moves `value` towards `target` by at most `max_change`
 double move_towards(double value, double target, double max_change) {
   return value + std::clamp(target - value, -max_change, max_change);
+}
+
+// heave, pitch and roll `w` set to `base` plus h * k (SeakeepingState or on each lane)
+template <class S>
+[[gnu::always_inline]] inline void set_seakeeping(S& w, const S& bw, const S& kw, double h) {
+  w.z_m = bw.z_m + h * kw.z_m;
+  w.w_mps = bw.w_mps + h * kw.w_mps;
+  w.phi_rad = bw.phi_rad + h * kw.phi_rad;
+  w.p_radps = bw.p_radps + h * kw.p_radps;
+  w.theta_rad = bw.theta_rad + h * kw.theta_rad;
+  w.q_radps = bw.q_radps + h * kw.q_radps;
 }
 
 // the continuous part of `s` set to that of `base` plus h * k; everything else left as it is
@@ -34,15 +46,7 @@ inline void set_continuous(ShipState& s, const ShipState& base, const StateDot& 
   if (!extras) return;
   s.anchor_north_m = base.anchor_north_m + h * k.anchor_north_mps;
   s.anchor_east_m = base.anchor_east_m + h * k.anchor_east_mps;
-  SeakeepingState& w = s.seakeeping;
-  const SeakeepingState& bw = base.seakeeping;
-  const SeakeepingState& kw = k.seakeeping;
-  w.z_m = bw.z_m + h * kw.z_m;
-  w.w_mps = bw.w_mps + h * kw.w_mps;
-  w.phi_rad = bw.phi_rad + h * kw.phi_rad;
-  w.p_radps = bw.p_radps + h * kw.p_radps;
-  w.theta_rad = bw.theta_rad + h * kw.theta_rad;
-  w.q_radps = bw.q_radps + h * kw.q_radps;
+  set_seakeeping(s.seakeeping, base.seakeeping, k.seakeeping, h);
 }
 
 // actuator positions at fraction c of the step, linear between the start and the end
@@ -57,15 +61,33 @@ inline void interpolate_actuators(ShipState& s, const ShipState& start, const Sh
       start.stern_thrust_ratio + c * (end.stern_thrust_ratio - start.stern_thrust_ratio);
 }
 
+// the RK4 weighted sum (x1 + x4) / 6 + (x2 + x3) 2/6 of four stages' rates
+template <class T>
+[[gnu::always_inline]] inline T rk4_weighted(T x1, T x2, T x3, T x4) {
+  constexpr double w1 = 1.0 / 6.0;
+  constexpr double w2 = 2.0 / 6.0;
+  return (x1 + x4) * w1 + (x2 + x3) * w2;
+}
+
+// rk4_weighted() of the stages' heave, pitch and roll rates (SeakeepingState or on each lane)
+template <class S>
+[[gnu::always_inline]] inline S rk4_sum(const S& ka, const S& kb, const S& kc, const S& kd) {
+  const auto sum = rk4_weighted<decltype(ka.z_m)>;
+  S s;
+  s.z_m = sum(ka.z_m, kb.z_m, kc.z_m, kd.z_m);
+  s.w_mps = sum(ka.w_mps, kb.w_mps, kc.w_mps, kd.w_mps);
+  s.phi_rad = sum(ka.phi_rad, kb.phi_rad, kc.phi_rad, kd.phi_rad);
+  s.p_radps = sum(ka.p_radps, kb.p_radps, kc.p_radps, kd.p_radps);
+  s.theta_rad = sum(ka.theta_rad, kb.theta_rad, kc.theta_rad, kd.theta_rad);
+  s.q_radps = sum(ka.q_radps, kb.q_radps, kc.q_radps, kd.q_radps);
+  return s;
+}
+
 // the RK4 weighted sum (a + d) / 6 + (b + c) 2/6 of the stage derivatives
 [[gnu::always_inline]]
 inline StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c,
                         const StateDot& d, bool extras) {
-  constexpr double w1 = 1.0 / 6.0;
-  constexpr double w2 = 2.0 / 6.0;
-  const auto sum = [](double x1, double x2, double x3, double x4) {
-    return (x1 + x4) * w1 + (x2 + x3) * w2;
-  };
+  const auto sum = rk4_weighted<double>;
   StateDot s;
   s.north_mps = sum(a.north_mps, b.north_mps, c.north_mps, d.north_mps);
   s.east_mps = sum(a.east_mps, b.east_mps, c.east_mps, d.east_mps);
@@ -78,16 +100,7 @@ inline StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c,
                            d.anchor_north_mps);
   s.anchor_east_mps = sum(a.anchor_east_mps, b.anchor_east_mps, c.anchor_east_mps,
                           d.anchor_east_mps);
-  const SeakeepingState& ka = a.seakeeping;
-  const SeakeepingState& kb = b.seakeeping;
-  const SeakeepingState& kc = c.seakeeping;
-  const SeakeepingState& kd = d.seakeeping;
-  s.seakeeping.z_m = sum(ka.z_m, kb.z_m, kc.z_m, kd.z_m);
-  s.seakeeping.w_mps = sum(ka.w_mps, kb.w_mps, kc.w_mps, kd.w_mps);
-  s.seakeeping.phi_rad = sum(ka.phi_rad, kb.phi_rad, kc.phi_rad, kd.phi_rad);
-  s.seakeeping.p_radps = sum(ka.p_radps, kb.p_radps, kc.p_radps, kd.p_radps);
-  s.seakeeping.theta_rad = sum(ka.theta_rad, kb.theta_rad, kc.theta_rad, kd.theta_rad);
-  s.seakeeping.q_radps = sum(ka.q_radps, kb.q_radps, kc.q_radps, kd.q_radps);
+  s.seakeeping = rk4_sum(a.seakeeping, b.seakeeping, c.seakeeping, d.seakeeping);
   return s;
 }
 
@@ -304,18 +317,180 @@ inline void interpolate_actuators(PairState& s, const PairState& start, const Pa
   s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
 }
 
-// whether step() of this ship over this step needs nothing that the lanes leave out: heave,
-// pitch and roll (waves, or motion decaying), the anchor, tug or other point forces and
-// running thrusters (`end`: the state after advance_actuators())
+// whether step() of this ship over this step needs nothing that the lanes leave out: the
+// anchor, tug or other point forces and running thrusters (`end`: the state after
+// advance_actuators())
 bool lanes_can_step(const ShipParams& params, const ShipState& state, const ShipState& end,
-                    const ShipControls& controls, const EnvSample& env) {
-  const std::size_t wave_terms = env.wave_excitation != nullptr ? env.wave_excitation->count : 0;
+                    const ShipControls& controls) {
   const bool thrusters = params.bow_thruster.present || params.stern_thruster.present;
-  return seakeeping_at_rest(wave_terms, state.seakeeping) && !state.anchor_deployed &&
-         !end.anchor_deployed && controls.point_force_count == 0 &&
+  return !state.anchor_deployed && !end.anchor_deployed && controls.point_force_count == 0 &&
          !(thrusters && (state.bow_thrust_ratio != 0.0 || state.stern_thrust_ratio != 0.0 ||
                          end.bow_thrust_ratio != 0.0 || end.stern_thrust_ratio != 0.0));
 }
+
+// The heave, pitch and roll of one ship of a pair, stepped after the lanes by step()'s scalar
+// code (they do not couple into the lanes' motion): its rates at each RK4 stage, at the stage's
+// place (from the lanes) and time, and its state moved on as step() does.
+class LaneSeakeeping {
+ public:
+  LaneSeakeeping(const ShipParams& params, const ShipState& start, const EnvSample& env,
+                 double dt_s)
+      : env_(env),
+        waves_(env.wave_excitation != nullptr ? *env.wave_excitation
+                                              : params.derived.calm_excitation),
+        start_(start.seakeeping),
+        start_north_m_(start.north_m),
+        start_east_m_(start.east_m),
+        anchor_north_m_(start.anchor_north_m),
+        anchor_east_m_(start.anchor_east_m) {
+    const std::size_t wave_terms = env.wave_excitation != nullptr ? env.wave_excitation->count : 0;
+    moving_ = !seakeeping_at_rest(wave_terms, start.seakeeping);
+    in_waves_ = wave_terms > 0;
+    if (!moving_) return;
+    state_ = start_;
+    mid_time_s_ = env.time_s + 0.5 * dt_s;
+    end_time_s_ = env.time_s + dt_s;
+    if (in_waves_) wave_phases(waves_, start.north_m, start.east_m, env.time_s, start_phases_);
+  }
+
+  // the rates of RK4 stage `stage` (0 to 3) with the midship point at north_m, east_m
+  [[gnu::always_inline]] void rates(int stage, double north_m, double east_m) {
+    const double time_s = stage == 0 ? env_.time_s : stage == 3 ? end_time_s_ : mid_time_s_;
+    if (!in_waves_) {
+      k_[stage] = seakeeping_derivatives(waves_, state_, north_m, east_m, time_s);
+      return;
+    }
+    const WavePhases* phases = &start_phases_;
+    if (stage != 0) {
+      advance_wave_phases(waves_, start_phases_, north_m - start_north_m_,
+                          east_m - start_east_m_, time_s - env_.time_s, stage_phases_);
+      phases = &stage_phases_;
+    }
+    k_[stage] = seakeeping_derivatives(waves_, state_, *phases);
+  }
+
+  // the stage state after stage `stage`: the start moved on by h times its rates
+  [[gnu::always_inline]] void advance(int stage, double h) {
+    set_seakeeping(state_, start_, k_[stage], h);
+  }
+
+  // RK4 stage `stage` with the midship point at north_m, east_m: its rates and (but for the
+  // last stage) the next stage's state
+  void stage(int stage, double north_m, double east_m, double dt_s) {
+    if (!moving_) return;
+    rates(stage, north_m, east_m);
+    if (stage < 3) advance(stage, stage < 2 ? 0.5 * dt_s : dt_s);
+  }
+
+  // the step's end into `ship`, and the anchor's place as step() leaves it
+  void finish(double dt_s, ShipState& ship) {
+    if (!moving_) return;
+    set_seakeeping(ship.seakeeping, start_, rk4_sum(k_[0], k_[1], k_[2], k_[3]), dt_s);
+    finish_anchor(dt_s, ship);
+  }
+
+  // the anchor's place moved on by dt_s times its zero rates, as step() does
+  void finish_anchor(double dt_s, ShipState& ship) const {
+    const double still = dt_s * rk4_weighted(0.0, 0.0, 0.0, 0.0);
+    ship.anchor_north_m = anchor_north_m_ + still;
+    ship.anchor_east_m = anchor_east_m_ + still;
+  }
+
+ private:
+  const EnvSample& env_;
+  const SeakeepingExcitation& waves_;
+  const SeakeepingState start_;  // at the step's start
+  friend class PairSeakeeping;
+  const double start_north_m_;
+  const double start_east_m_;
+  const double anchor_north_m_;
+  const double anchor_east_m_;
+  SeakeepingState state_;  // the stage state
+  double mid_time_s_ = 0.0;
+  double end_time_s_ = 0.0;
+  bool moving_ = false;
+  bool in_waves_ = false;
+  WavePhases start_phases_;
+  WavePhases stage_phases_;
+  SeakeepingState k_[4];  // the stages' rates
+};
+
+// The heave, pitch and roll of both ships of a pair: in the lanes where both are in waves of
+// as many terms (the same sea), else each ship's by LaneSeakeeping. Their rates at each stage
+// do not feed back into the lanes' motion, so they run beside it.
+class PairSeakeeping {
+ public:
+  PairSeakeeping(const ShipParams& params, const ShipState& a, const EnvSample& env_a,
+                 const ShipState& b, const EnvSample& env_b, double dt_s)
+      : a_(params, a, env_a, dt_s), b_(params, b, env_b, dt_s) {
+    lanes_ = a_.moving_ && b_.moving_ && a_.in_waves_ && b_.in_waves_ &&
+             env_a.wave_excitation->count == env_b.wave_excitation->count;
+    if (!lanes_) return;
+    const std::size_t count = env_a.wave_excitation->count;
+    for (std::size_t i = 0; i < count; ++i) {
+      start_phases_.cos[i] = {a_.start_phases_.cos[i], b_.start_phases_.cos[i]};
+      start_phases_.sin[i] = {a_.start_phases_.sin[i], b_.start_phases_.sin[i]};
+    }
+    start_ = detail::zip(a_.start_, b_.start_);
+    state_ = start_;
+    start_north_m_ = {a_.start_north_m_, b_.start_north_m_};
+    start_east_m_ = {a_.start_east_m_, b_.start_east_m_};
+    start_time_s_ = {env_a.time_s, env_b.time_s};
+    mid_time_s_ = start_time_s_ + 0.5 * dt_s;
+    end_time_s_ = start_time_s_ + dt_s;
+  }
+
+  // RK4 stage `stage` (0 to 3) with the midship points at north_m, east_m: its rates and (but
+  // for the last stage) the next stage's state
+  [[gnu::always_inline]] void stage(int stage, Lanes2 north_m, Lanes2 east_m, double dt_s) {
+    if (!lanes_) {
+      a_.stage(stage, north_m[0], east_m[0], dt_s);
+      b_.stage(stage, north_m[1], east_m[1], dt_s);
+      return;
+    }
+    const detail::TwoExcitations waves{a_.waves_, b_.waves_};
+    const detail::LaneWavePhases* phases = &start_phases_;
+    if (stage != 0) {
+      const Lanes2 time_s = stage == 3 ? end_time_s_ : mid_time_s_;
+      detail::advance_phases(waves, start_phases_.cos, start_phases_.sin,
+                             north_m - start_north_m_, east_m - start_east_m_,
+                             time_s - start_time_s_, stage_phases_.cos, stage_phases_.sin);
+      phases = &stage_phases_;
+    }
+    k_[stage] = detail::seakeeping_rates_at<Lanes2>(waves, state_, phases->cos, phases->sin);
+    if (stage < 3) set_seakeeping(state_, start_, k_[stage], stage < 2 ? 0.5 * dt_s : dt_s);
+  }
+
+  // the step's end into ships a and b, as step() leaves them
+  void finish(double dt_s, ShipState& a, ShipState& b) {
+    if (!lanes_) {
+      a_.finish(dt_s, a);
+      b_.finish(dt_s, b);
+      return;
+    }
+    detail::LaneSeakeepingState end;
+    set_seakeeping(end, start_, rk4_sum(k_[0], k_[1], k_[2], k_[3]), dt_s);
+    a.seakeeping = detail::lane_of(end, 0);
+    b.seakeeping = detail::lane_of(end, 1);
+    a_.finish_anchor(dt_s, a);
+    b_.finish_anchor(dt_s, b);
+  }
+
+ private:
+  LaneSeakeeping a_;
+  LaneSeakeeping b_;
+  bool lanes_ = false;
+  detail::LaneSeakeepingState start_;
+  detail::LaneSeakeepingState state_;
+  Lanes2 start_north_m_;
+  Lanes2 start_east_m_;
+  Lanes2 start_time_s_;
+  Lanes2 mid_time_s_;
+  Lanes2 end_time_s_;
+  detail::LaneWavePhases start_phases_;
+  detail::LaneWavePhases stage_phases_;
+  detail::LaneSeakeepingState k_[4];
+};
 
 }  // namespace
 
@@ -331,8 +506,8 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
     step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
     return false;
   };
-  if (!lanes_can_step(params, a, end_a, controls_a, env_a) ||
-      !lanes_can_step(params, b, end_b, controls_b, env_b)) {
+  if (!lanes_can_step(params, a, end_a, controls_a) ||
+      !lanes_can_step(params, b, end_b, controls_b)) {
     return each_alone();
   }
   // step_environment() keeps one ship's worth per parameters: the first one copied
@@ -351,8 +526,11 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
   const DerivedShipConstants& c = params.derived;
   detail::LaneFallback fallback;
   PairState state = start;
-  // step()'s derivatives_at() on both lanes
-  const auto rates = [&]() __attribute__((always_inline)) {
+  // heave, pitch and roll: the two ships' stages beside the lanes'
+  PairSeakeeping sea(params, a, env_a, b, env_b, dt_s);
+  // step()'s derivatives_at() on both lanes, for RK4 stage `stage`
+  const auto rates = [&](int stage) __attribute__((always_inline)) {
+    sea.stage(stage, state.north_m, state.east_m, dt_s);
     const detail::BasicSinCos<Lanes2> heading =
         detail::rotate(start_heading, state.psi_rad - start.psi_rad);
     const detail::BasicRudderAngle<Lanes2> rudder =
@@ -365,15 +543,15 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
                                 step_env.current_north_mps, step_env.current_east_mps);
   };
   // step()'s RK4, stage by stage
-  const detail::BasicMotionRates<Lanes2> k1 = rates();
+  const detail::BasicMotionRates<Lanes2> k1 = rates(0);
   set_continuous(state, start, k1, 0.5 * dt_s);
   interpolate_actuators(state, start, end, 0.5);
-  const detail::BasicMotionRates<Lanes2> k2 = rates();
+  const detail::BasicMotionRates<Lanes2> k2 = rates(1);
   set_continuous(state, start, k2, 0.5 * dt_s);
-  const detail::BasicMotionRates<Lanes2> k3 = rates();
+  const detail::BasicMotionRates<Lanes2> k3 = rates(2);
   set_continuous(state, start, k3, dt_s);
   interpolate_actuators(state, start, end, 1.0);
-  const detail::BasicMotionRates<Lanes2> k4 = rates();
+  const detail::BasicMotionRates<Lanes2> k4 = rates(3);
   if (fallback.taken) return each_alone();
   constexpr double w1 = 1.0 / 6.0;
   constexpr double w2 = 2.0 / 6.0;
@@ -402,6 +580,7 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
     interpolate_actuators(*ship, ship_start, ship_end, 1.0);
     ++lane;
   }
+  sea.finish(dt_s, a, b);
   return true;
 }
 

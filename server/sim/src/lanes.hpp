@@ -37,7 +37,7 @@ struct Mask2 {
 struct Lanes2 {
   using Raw = double __attribute__((vector_size(16)));
   Raw raw;
-  Lanes2() : raw{0.0, 0.0} {}
+  Lanes2() = default;  // uninitialised, as a double (the kernels' structs give their zeros)
   Lanes2(double x) : raw{x, x} {}  // NOLINT: a constant broadcasts to both lanes
   Lanes2(double lane0, double lane1) : raw{lane0, lane1} {}
   explicit Lanes2(Raw r) : raw(r) {}

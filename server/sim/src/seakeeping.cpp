@@ -8,6 +8,7 @@
 #include "fast_math.hpp"
 #include "lastmile/core/angles.hpp"
 #include "lastmile/core/units.hpp"
+#include "seakeeping_kernels.hpp"
 
 namespace lastmile::sim {
 
@@ -331,43 +332,14 @@ void wave_phases(const SeakeepingExcitation& excitation, double north_m, double 
 
 void advance_wave_phases(const SeakeepingExcitation& excitation, const WavePhases& base,
                          double d_north_m, double d_east_m, double d_time_s, WavePhases& out) {
-  for (std::size_t i = 0; i < excitation.count; ++i) {
-    const SeakeepingExcitation::Term& t = excitation.terms[i];
-    const double change_rad =
-        t.frequency_radps * d_time_s + t.k_north_radpm * d_north_m + t.k_east_radpm * d_east_m;
-    const detail::SinCos moved = detail::rotate({base.sin[i], base.cos[i]}, change_rad);
-    out.cos[i] = moved.cos;
-    out.sin[i] = moved.sin;
-  }
+  detail::advance_phases(detail::OneExcitation{excitation}, base.cos, base.sin, d_north_m,
+                         d_east_m, d_time_s, out.cos, out.sin);
 }
 
 SeakeepingState seakeeping_derivatives(const SeakeepingExcitation& excitation,
                                        const SeakeepingState& state, const WavePhases& phases) {
-  // sum of the component forcings (linear superposition), each at its own encounter phase
-  double heave_m = 0.0;
-  double pitch_rad = 0.0;
-  double roll_rad = 0.0;
-  for (std::size_t i = 0; i < excitation.count; ++i) {
-    const SeakeepingExcitation::Term& t = excitation.terms[i];
-    const double c = phases.cos[i];
-    const double s = phases.sin[i];
-    heave_m += t.heave_cos_m * c + t.heave_sin_m * s;
-    pitch_rad += t.pitch_cos_rad * c + t.pitch_sin_rad * s;
-    roll_rad += t.roll_cos_rad * c + t.roll_sin_rad * s;
-  }
-  // x'' = wn^2 (f - x) - 2 zeta wn x' (seed eq. 23-25 divided by their stiffness)
-  const auto acceleration = [](const SeakeepingOscillator& o, double force, double x, double rate) {
-    const double wn = o.natural_frequency_radps;
-    return wn * wn * (force - x) - 2.0 * o.damping_ratio * wn * rate;
-  };
-  SeakeepingState dot;
-  dot.z_m = state.w_mps;
-  dot.w_mps = acceleration(excitation.heave, heave_m, state.z_m, state.w_mps);
-  dot.phi_rad = state.p_radps;
-  dot.p_radps = acceleration(excitation.roll, roll_rad, state.phi_rad, state.p_radps);
-  dot.theta_rad = state.q_radps;
-  dot.q_radps = acceleration(excitation.pitch, pitch_rad, state.theta_rad, state.q_radps);
-  return dot;
+  return detail::seakeeping_rates_at<double>(detail::OneExcitation{excitation}, state,
+                                             phases.cos, phases.sin);
 }
 
 SeakeepingState seakeeping_derivatives(const SeakeepingParams& params, const SeakeepingState& state,

@@ -66,7 +66,8 @@ double steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
 /// the rudder 20 deg to either side, best of a few repetitions; `lanes` gets the share of the
 /// pair's steps that ran in the vector lanes.
 double pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
-                             double speed_mps, double& lanes, double& sink) {
+                             const sim::WaveField& waves, double speed_mps, double& lanes,
+                             double& sink) {
   double best = 0.0;
   for (int rep = 0; rep < kThroughputRepetitions; ++rep) {
     sim::ShipState state[2];
@@ -79,12 +80,19 @@ double pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& 
       controls[i].pitch_ratio_order = ship.propeller.design_pitch_ratio;
       controls[i].rudder_order_rad = deg_to_rad(i == 0 ? 20.0 : -20.0);
     }
+    tools::WaveForcing forcing_0(ship, waves);
+    tools::WaveForcing forcing_1(ship, waves);
+    sim::EnvSample env_0 = env;
+    sim::EnvSample env_1 = env;
     const double dt_s = 0.05;
     const long pair_steps = kThroughputSteps / 2;
     long in_lanes = 0;
     const Clock::time_point start = Clock::now();
     for (long k = 0; k < pair_steps; ++k) {
-      if (sim::step_pair(ship, state[0], controls[0], env, state[1], controls[1], env, dt_s)) {
+      forcing_0.prepare(env_0, state[0], static_cast<double>(k) * dt_s);
+      forcing_1.prepare(env_1, state[1], static_cast<double>(k) * dt_s);
+      if (sim::step_pair(ship, state[0], controls[0], env_0, state[1], controls[1], env_1,
+                         dt_s)) {
         ++in_lanes;
       }
     }
@@ -167,24 +175,21 @@ int main(int argc, char** argv) {
         "  calm deep water:                                      %.3g vessel-steps/s"
         "   (target >= %.0e)\n",
         calm_rate, kTargetStepsPerSecond);
-    const double no_waves_rate = steps_per_second(kcs, full, sim::calm_sea(), kcs_speed_mps,
-                                                  sink);
     double lanes = 0.0;
-    const double pair_no_waves_rate =
-        pair_steps_per_second(kcs, full, kcs_speed_mps, lanes, sink);
-    const double no_waves_lanes = lanes;
+    const double pair_full_rate = pair_steps_per_second(kcs, full, wave, kcs_speed_mps, lanes,
+                                                        sink);
+    const double full_lanes = lanes;
     const double pair_calm_rate =
-        pair_steps_per_second(kcs, sim::EnvSample{}, kcs_speed_mps, lanes, sink);
+        pair_steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, lanes, sink);
     std::printf(
-        "two ships side by side (step_pair(), vector lanes; the same bits as step()):\n"
-        "  wind, current, shallow water (h/T 1.5), no waves:     %.3g vessel-steps/s"
-        "   (%.0f %% in the lanes; %.2f times one step() at a time: %.3g)\n",
-        pair_no_waves_rate, 100.0 * no_waves_lanes, pair_no_waves_rate / no_waves_rate,
-        no_waves_rate);
+        "two ships at a time, side by side (step_pair(), vector lanes; the same bits as step()):\n"
+        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s"
+        "   (target >= %.0e; %.0f %% in the lanes; %.2f times step())\n",
+        pair_full_rate, kTargetStepsPerSecond, 100.0 * full_lanes, pair_full_rate / full_rate);
     std::printf(
         "  calm deep water:                                      %.3g vessel-steps/s"
-        "   (%.0f %% in the lanes; %.2f times step())\n",
-        pair_calm_rate, 100.0 * lanes, pair_calm_rate / calm_rate);
+        "   (target >= %.0e; %.0f %% in the lanes; %.2f times step())\n",
+        pair_calm_rate, kTargetStepsPerSecond, 100.0 * lanes, pair_calm_rate / calm_rate);
     const std::vector<double> t = trial_times_ms(kvlcc2, sink);
     std::printf("%s turning trial, 35 deg rudder, 250 s at dt 0.01 s (25000 RK4 steps):\n",
                 kvlcc2.name.c_str());

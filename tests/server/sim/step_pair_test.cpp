@@ -141,6 +141,31 @@ TEST_CASE("step_pair gives the bits of two step calls, in the lanes, for every s
   }
 }
 
+TEST_CASE("step_pair steps heave, pitch and roll in waves beside the lanes, with the same bits") {
+  const ShipParams ship = load_ship("kcs.json");
+  const Lane a = turning(ship, 6.0, 20.0, windy_shallow(ship, 20.0, 45.0, 2.0));
+  Lane b = turning(ship, 7.0, -15.0, calm_water(ship));
+  SUBCASE("a regular wave on one ship") {
+    const SeakeepingExcitation excitation = seakeeping_excitation(
+        ship.seakeeping, regular_wave(1.0, 9.0, 0.5, 0.0), b.state.u_mps, 0.3);
+    b.env.wave_excitation = &excitation;
+    CHECK(run_pair(ship, a, b, 600, 0.1) == 600);
+  }
+  SUBCASE("an irregular sea on both, and the motion decaying after it") {
+    const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
+    const SeakeepingExcitation excitation_a = seakeeping_excitation(ship.seakeeping, sea, 6.0, 0.0);
+    const SeakeepingExcitation excitation_b = seakeeping_excitation(ship.seakeeping, sea, 7.0, 0.5);
+    Lane a_waves = a;
+    a_waves.env.wave_excitation = &excitation_a;
+    b.env.wave_excitation = &excitation_b;
+    const int lanes = run_pair(ship, a_waves, b, 600, 0.1, [](int i, Lane& x, Lane& y) {
+      if (i == 300) x.env.wave_excitation = nullptr;
+      if (i == 400) y.env.wave_excitation = nullptr;
+    });
+    CHECK(lanes == 600);
+  }
+}
+
 TEST_CASE("step_pair keeps in the lanes a turn so tight that r L exceeds the speed") {
   const ShipParams ship = load_ship("kcs.json");
   const Lane a = turning(ship, 6.0, 20.0, calm_water(ship));
@@ -194,14 +219,6 @@ TEST_CASE("step_pair leaves to step what the lanes do not carry, with the same b
     a.controls.bow_thruster_order = 1.0;
     const int lanes = run_pair(tug, a, b, 300, 0.1);
     CHECK(lanes == (tug.bow_thruster.present ? 0 : 300));
-  }
-  SUBCASE("waves") {
-    const WaveField sea = regular_wave(1.0, 9.0, 0.5, 0.0);
-    const SeakeepingExcitation excitation =
-        seakeeping_excitation(ship.seakeeping, sea, turning_a.state.u_mps, 0.3);
-    Lane in_waves = turning(ship, 6.0, 10.0, calm_water(ship));
-    in_waves.env.wave_excitation = &excitation;
-    CHECK(run_pair(ship, turning_a, in_waves, 300, 0.1) == 0);
   }
 }
 

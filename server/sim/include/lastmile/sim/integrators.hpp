@@ -35,11 +35,11 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
 
 /// Two RK4 step()s of two ships with the same parameters, each with its own state, controls
 /// and environment: the same result, bit for bit, as step(params, a, controls_a, env_a, dt_s,
-/// Integrator::rk4) and then the same for b. Where both ships run ahead through calm air or
-/// wind without waves, heave, pitch, roll, anchor, tug forces or thrusters, their stages run
-/// side by side in the two lanes of a vector register (faster than two step()s); otherwise, and
-/// where a stage meets what only step() handles (rest, astern, large drift angles, r L above
-/// the speed), each ship is stepped by step(). Returns whether the lanes stepped the pair.
+/// Integrator::rk4) and then the same for b. Where both ships run ahead without anchor, tug
+/// forces or thrusters, their stages run side by side in the two lanes of a vector register
+/// (faster than two step()s; heave, pitch and roll in waves beside them, one ship after the
+/// other); otherwise, and where a stage meets what only step() handles (rest, astern, calm
+/// air), each ship is stepped by step(). Returns whether the lanes stepped the pair.
 /// `a` and `b` must be different objects.
 bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
                const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
