@@ -318,12 +318,13 @@ inline void interpolate_actuators(PairState& s, const PairState& start, const Pa
 }
 
 // whether step() of this ship over this step needs nothing that the lanes leave out: the
-// anchor, tug or other point forces and running thrusters (`end`: the state after
-// advance_actuators())
+// anchor, tug or other point forces, running thrusters, and (as far as the start and end of the
+// step tell) going astern or resting (`end`: the state after advance_actuators())
 bool lanes_can_step(const ShipParams& params, const ShipState& state, const ShipState& end,
                     const ShipControls& controls) {
   const bool thrusters = params.bow_thruster.present || params.stern_thruster.present;
-  return !state.anchor_deployed && !end.anchor_deployed && controls.point_force_count == 0 &&
+  return state.u_mps > 0.0 && state.n_rps >= 0.0 && end.n_rps >= 0.0 &&
+         !state.anchor_deployed && !end.anchor_deployed && controls.point_force_count == 0 &&
          !(thrusters && (state.bow_thrust_ratio != 0.0 || state.stern_thrust_ratio != 0.0 ||
                          end.bow_thrust_ratio != 0.0 || end.stern_thrust_ratio != 0.0));
 }

@@ -108,6 +108,8 @@ World::World(const Port& port) : port_(&port) {}
 void World::reserve(std::size_t vessel_count) {
   before_.reserve(vessel_count);
   sweep_.reserve(vessel_count);
+  moving_.reserve(vessel_count);
+  single_.reserve(vessel_count);
 }
 
 void World::step(WorldState& state, std::vector<Event>& out) {
@@ -148,6 +150,7 @@ void World::apply_tug_forces(WorldState& state) {
 void World::step_vessels(WorldState& state, std::vector<Event>& out) {
   const double time_s = sim_time_s(state);
   before_.resize(state.vessels.size());
+  moving_.clear();
   for (std::size_t i = 0; i < state.vessels.size(); ++i) {
     Vessel& vessel = state.vessels[i];
     before_[i] = vessel.state;
@@ -169,9 +172,43 @@ void World::step_vessels(WorldState& state, std::vector<Event>& out) {
       if (!vessel.active || vessel.moored) continue;
     }
     env.wave_excitation = wave_excitation(vessel, state.weather);
-    sim::step(*vessel.params, vessel.state, effective_controls(vessel), env, state.dt_s,
-              sim::Integrator::rk4);
+    moving_.push_back({i, env, effective_controls(vessel)});
+  }
+  step_models(state);
+  for (const Moving& m : moving_) {
+    Vessel& vessel = state.vessels[m.index];
     if (!finite_state(vessel.state)) freeze(vessel, state.tick, out);
+  }
+}
+
+// Every vessel of moving_ by one RK4 step: two vessels of the same ship model at a time by
+// sim::step_pair() (the same bits as one at a time, in about two thirds of the time), in
+// vessel order, the rest one by one.
+void World::step_models(WorldState& state) {
+  single_.clear();
+  for (std::size_t i = 0; i < moving_.size(); ++i) {
+    const sim::ShipParams* params = state.vessels[moving_[i].index].params.get();
+    std::size_t partner = single_.size();
+    for (std::size_t s = 0; s < single_.size(); ++s) {
+      if (state.vessels[moving_[single_[s]].index].params.get() == params) {
+        partner = s;
+        break;
+      }
+    }
+    if (partner == single_.size()) {
+      single_.push_back(i);
+      continue;
+    }
+    Moving& a = moving_[single_[partner]];
+    Moving& b = moving_[i];
+    single_.erase(single_.begin() + static_cast<std::ptrdiff_t>(partner));
+    sim::step_pair(*params, state.vessels[a.index].state, a.controls, a.env,
+                   state.vessels[b.index].state, b.controls, b.env, state.dt_s);
+  }
+  for (const std::size_t i : single_) {
+    Moving& m = moving_[i];
+    Vessel& vessel = state.vessels[m.index];
+    sim::step(*vessel.params, vessel.state, m.controls, m.env, state.dt_s, sim::Integrator::rk4);
   }
 }
 

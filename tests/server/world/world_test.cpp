@@ -69,6 +69,38 @@ TEST_CASE("two runs of the same world are bit-identical, and a copy is a save") 
   CHECK(first.vessels[0].state.north_m != busy_world().vessels[0].state.north_m);
 }
 
+TEST_CASE("ships of one model, stepped two at a time, move as each would alone") {
+  // three KCS and a tug on their routes in wind and waves, far apart; each also alone in a
+  // world of its own with the same weather (the world steps ships of one model in pairs)
+  const auto place = [](WorldState& world, int i) {
+    const double north_m = -4200.0 - 900.0 * i;
+    const VesselId id = add_ship(world, VesselRole::traffic, i == 3 ? "tug" : "kcs", north_m,
+                                 -2500.0 + 150.0 * i, 1.4 + 0.1 * i, 3.5 + 0.5 * i);
+    find_vessel(world, id)->route.waypoints = {{north_m + 400.0, -500.0, 5.0},
+                                               {north_m - 200.0, 1500.0, 3.0}};
+  };
+  const auto weather = [](WorldState& world) {
+    world.weather.wind_speed_mps = 11.0;
+    world.weather.gust_amplitude_mps = 2.5;
+    world.weather.sea = {SeaKind::irregular, 1.2, 6.5, 3.0, 3.3, 3};
+  };
+  WorldState together = make_world_state(0.05, 7);
+  weather(together);
+  for (int i = 0; i < 4; ++i) place(together, i);
+  World stepper(salerno());
+  std::vector<Event> events;
+  test::run_for(stepper, together, 120.0, events);
+  for (int i = 0; i < 4; ++i) {
+    CAPTURE(i);
+    WorldState alone = make_world_state(0.05, 7);
+    weather(alone);
+    place(alone, i);
+    test::run_for(stepper, alone, 120.0, events);
+    CHECK(same_bits(together.vessels[static_cast<std::size_t>(i)].state, alone.vessels[0].state));
+    CHECK(alone.vessels[0].state.u_mps > 1.0);
+  }
+}
+
 TEST_CASE("a NaN in one ship's state freezes that ship with an event and the others go on") {
   World stepper(salerno());
   WorldState world = busy_world();

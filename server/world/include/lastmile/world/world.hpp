@@ -55,8 +55,16 @@ class World {
     std::size_t index;
   };
 
+  // a vessel whose model steps this tick, with what it steps in
+  struct Moving {
+    std::size_t index;
+    sim::EnvSample env;
+    sim::ShipControls controls;
+  };
+
   void apply_tug_forces(WorldState& state);
   void step_vessels(WorldState& state, std::vector<Event>& out);
+  void step_models(WorldState& state);
   void place_tugs(WorldState& state);
   void ground_and_allide(WorldState& state, std::vector<Event>& out);
   void collide_vessels(WorldState& state, std::vector<Event>& out);
@@ -64,6 +72,8 @@ class World {
   const Port* port_;
   std::vector<sim::ShipState> before_;  // states at the start of the step
   std::vector<SweepEntry> sweep_;
+  std::vector<Moving> moving_;       // this tick's stepping vessels, in vessel order
+  std::vector<std::size_t> single_;  // entries of moving_ still waiting for a partner
 };
 
 }  // namespace lastmile::world
