@@ -30,6 +30,18 @@ template <class S>
   w.q_radps = bw.q_radps + h * kw.q_radps;
 }
 
+// the pose and velocities of `s` set to those of `base` plus h * k (S: ShipState or the lanes'
+// PairState, K: StateDot or the lanes' rates)
+template <class S, class K>
+[[gnu::always_inline]] inline void set_motion(S& s, const S& base, const K& k, double h) {
+  s.north_m = base.north_m + h * k.north_mps;
+  s.east_m = base.east_m + h * k.east_mps;
+  s.psi_rad = base.psi_rad + h * k.psi_radps;
+  s.u_mps = base.u_mps + h * k.u_mps2;
+  s.v_mps = base.v_mps + h * k.v_mps2;
+  s.r_radps = base.r_radps + h * k.r_radps2;
+}
+
 // the continuous part of `s` set to that of `base` plus h * k; everything else left as it is
 // (the stages rewrite one state in place instead of copying whole states)
 // (the anchor and the heave, pitch and roll only with `extras`: without, their rates are zero
@@ -37,25 +49,28 @@ template <class S>
 [[gnu::always_inline]]
 inline void set_continuous(ShipState& s, const ShipState& base, const StateDot& k, double h,
                            bool extras) {
-  s.north_m = base.north_m + h * k.north_mps;
-  s.east_m = base.east_m + h * k.east_mps;
-  s.psi_rad = base.psi_rad + h * k.psi_radps;
-  s.u_mps = base.u_mps + h * k.u_mps2;
-  s.v_mps = base.v_mps + h * k.v_mps2;
-  s.r_radps = base.r_radps + h * k.r_radps2;
+  set_motion(s, base, k, h);
   if (!extras) return;
   s.anchor_north_m = base.anchor_north_m + h * k.anchor_north_mps;
   s.anchor_east_m = base.anchor_east_m + h * k.anchor_east_mps;
   set_seakeeping(s.seakeeping, base.seakeeping, k.seakeeping, h);
 }
 
+// rudder, shaft and pitch at fraction c of the step, linear between the start and the end
+// (S: ShipState or the lanes' PairState)
+template <class S>
+[[gnu::always_inline]] inline void interpolate_rudder_and_shaft(S& s, const S& start,
+                                                                const S& end, double c) {
+  s.delta_rad = start.delta_rad + c * (end.delta_rad - start.delta_rad);
+  s.n_rps = start.n_rps + c * (end.n_rps - start.n_rps);
+  s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
+}
+
 // actuator positions at fraction c of the step, linear between the start and the end
 [[gnu::always_inline]]
 inline void interpolate_actuators(ShipState& s, const ShipState& start, const ShipState& end,
                                  double c) {
-  s.delta_rad = start.delta_rad + c * (end.delta_rad - start.delta_rad);
-  s.n_rps = start.n_rps + c * (end.n_rps - start.n_rps);
-  s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
+  interpolate_rudder_and_shaft(s, start, end, c);
   s.bow_thrust_ratio = start.bow_thrust_ratio + c * (end.bow_thrust_ratio - start.bow_thrust_ratio);
   s.stern_thrust_ratio =
       start.stern_thrust_ratio + c * (end.stern_thrust_ratio - start.stern_thrust_ratio);
@@ -83,18 +98,26 @@ template <class S>
   return s;
 }
 
-// the RK4 weighted sum (a + d) / 6 + (b + c) 2/6 of the stage derivatives
-[[gnu::always_inline]]
-inline StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c,
-                        const StateDot& d, bool extras) {
-  const auto sum = rk4_weighted<double>;
-  StateDot s;
+// rk4_weighted() of the stages' pose and velocity rates into s (K: StateDot or the lanes')
+template <class K>
+[[gnu::always_inline]] inline void rk4_motion_sum(K& s, const K& a, const K& b, const K& c,
+                                                  const K& d) {
+  const auto sum = rk4_weighted<decltype(a.north_mps)>;
   s.north_mps = sum(a.north_mps, b.north_mps, c.north_mps, d.north_mps);
   s.east_mps = sum(a.east_mps, b.east_mps, c.east_mps, d.east_mps);
   s.psi_radps = sum(a.psi_radps, b.psi_radps, c.psi_radps, d.psi_radps);
   s.u_mps2 = sum(a.u_mps2, b.u_mps2, c.u_mps2, d.u_mps2);
   s.v_mps2 = sum(a.v_mps2, b.v_mps2, c.v_mps2, d.v_mps2);
   s.r_radps2 = sum(a.r_radps2, b.r_radps2, c.r_radps2, d.r_radps2);
+}
+
+// the RK4 weighted sum (a + d) / 6 + (b + c) 2/6 of the stage derivatives
+[[gnu::always_inline]]
+inline StateDot rk4_sum(const StateDot& a, const StateDot& b, const StateDot& c,
+                        const StateDot& d, bool extras) {
+  const auto sum = rk4_weighted<double>;
+  StateDot s;
+  rk4_motion_sum(s, a, b, c, d);
   if (!extras) return s;
   s.anchor_north_mps = sum(a.anchor_north_mps, b.anchor_north_mps, c.anchor_north_mps,
                            d.anchor_north_mps);
@@ -296,26 +319,6 @@ PairState pair_state(const ShipState& a, const ShipState& b) {
           {a.delta_rad, b.delta_rad}, {a.n_rps, b.n_rps},     {a.pitch_ratio, b.pitch_ratio}};
 }
 
-// set_continuous() on each lane, without extras
-[[gnu::always_inline]]
-inline void set_continuous(PairState& s, const PairState& base,
-                           const detail::BasicMotionRates<Lanes2>& k, double h) {
-  s.north_m = base.north_m + h * k.north_mps;
-  s.east_m = base.east_m + h * k.east_mps;
-  s.psi_rad = base.psi_rad + h * k.psi_radps;
-  s.u_mps = base.u_mps + h * k.u_mps2;
-  s.v_mps = base.v_mps + h * k.v_mps2;
-  s.r_radps = base.r_radps + h * k.r_radps2;
-}
-
-// interpolate_actuators() on each lane (the lanes' ships have no thrusters running)
-[[gnu::always_inline]]
-inline void interpolate_actuators(PairState& s, const PairState& start, const PairState& end,
-                                  double c) {
-  s.delta_rad = start.delta_rad + c * (end.delta_rad - start.delta_rad);
-  s.n_rps = start.n_rps + c * (end.n_rps - start.n_rps);
-  s.pitch_ratio = start.pitch_ratio + c * (end.pitch_ratio - start.pitch_ratio);
-}
 
 // whether step() of this ship over this step needs nothing that the lanes leave out: the
 // anchor, tug or other point forces, running thrusters, and (as far as the start and end of the
@@ -545,28 +548,18 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
   };
   // step()'s RK4, stage by stage
   const detail::BasicMotionRates<Lanes2> k1 = rates(0);
-  set_continuous(state, start, k1, 0.5 * dt_s);
-  interpolate_actuators(state, start, end, 0.5);
+  set_motion(state, start, k1, 0.5 * dt_s);
+  interpolate_rudder_and_shaft(state, start, end, 0.5);
   const detail::BasicMotionRates<Lanes2> k2 = rates(1);
-  set_continuous(state, start, k2, 0.5 * dt_s);
+  set_motion(state, start, k2, 0.5 * dt_s);
   const detail::BasicMotionRates<Lanes2> k3 = rates(2);
-  set_continuous(state, start, k3, dt_s);
-  interpolate_actuators(state, start, end, 1.0);
+  set_motion(state, start, k3, dt_s);
+  interpolate_rudder_and_shaft(state, start, end, 1.0);
   const detail::BasicMotionRates<Lanes2> k4 = rates(3);
   if (fallback.taken) return each_alone();
-  constexpr double w1 = 1.0 / 6.0;
-  constexpr double w2 = 2.0 / 6.0;
-  const auto sum = [](Lanes2 x1, Lanes2 x2, Lanes2 x3, Lanes2 x4) {
-    return (x1 + x4) * w1 + (x2 + x3) * w2;
-  };
   detail::BasicMotionRates<Lanes2> k;
-  k.north_mps = sum(k1.north_mps, k2.north_mps, k3.north_mps, k4.north_mps);
-  k.east_mps = sum(k1.east_mps, k2.east_mps, k3.east_mps, k4.east_mps);
-  k.psi_radps = sum(k1.psi_radps, k2.psi_radps, k3.psi_radps, k4.psi_radps);
-  k.u_mps2 = sum(k1.u_mps2, k2.u_mps2, k3.u_mps2, k4.u_mps2);
-  k.v_mps2 = sum(k1.v_mps2, k2.v_mps2, k3.v_mps2, k4.v_mps2);
-  k.r_radps2 = sum(k1.r_radps2, k2.r_radps2, k3.r_radps2, k4.r_radps2);
-  set_continuous(state, start, k, dt_s);
+  rk4_motion_sum(k, k1, k2, k3, k4);
+  set_motion(state, start, k, dt_s);
   // back into the ships' states, as step() leaves them
   int lane = 0;
   for (ShipState* ship : {&a, &b}) {
