@@ -189,7 +189,7 @@ void World::step_models(WorldState& state) {
   for (std::size_t i = 0; i < moving_.size(); ++i) {
     const sim::ShipParams* params = state.vessels[moving_[i].index].params.get();
     std::size_t partner = single_.size();
-    for (std::size_t s = 0; s < single_.size(); ++s) {
+    for (std::size_t s = 0; pairs_ && s < single_.size(); ++s) {
       if (state.vessels[moving_[single_[s]].index].params.get() == params) {
         partner = s;
         break;

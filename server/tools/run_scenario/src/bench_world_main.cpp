@@ -2,10 +2,14 @@
 // A benchmark, not a test: 1000 traffic vessels and 4 own ships on routes in the Salerno
 // approaches, with contact and rule checks, stepped by a Session in lockstep at 50 Hz on one
 // core; prints the tick time p50, p99 and max, then the fast-time factor of the busy-port
-// scenario. Output is JSON on stdout.
+// scenario. The crowded port's world then ticks on its own (world::World, without the
+// session) twice in turn, with the vessels of one ship model stepped two at a time
+// (sim::step_pair()) and every vessel alone, and says whether both end in the same bits.
+// Output is JSON on stdout.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -81,6 +85,57 @@ nlohmann::json bench_ticks(int traffic, int ticks) {
           {"target_p99_ms", 5.0}};
 }
 
+// whether the vessels of a and b are in the same state, bit for bit
+bool same_bits(const world::WorldState& a, const world::WorldState& b) {
+  if (a.vessels.size() != b.vessels.size()) return false;
+  for (std::size_t i = 0; i < a.vessels.size(); ++i) {
+    const sim::ShipState& x = a.vessels[i].state;
+    const sim::ShipState& y = b.vessels[i].state;
+    const double xs[] = {x.north_m, x.east_m, x.psi_rad, x.u_mps, x.v_mps, x.r_radps,
+                         x.seakeeping.z_m, x.seakeeping.phi_rad, x.seakeeping.theta_rad};
+    const double ys[] = {y.north_m, y.east_m, y.psi_rad, y.u_mps, y.v_mps, y.r_radps,
+                         y.seakeeping.z_m, y.seakeeping.phi_rad, y.seakeeping.theta_rad};
+    if (std::memcmp(xs, ys, sizeof xs) != 0) return false;
+  }
+  return true;
+}
+
+// the crowded world's ticks by world::World alone, in pairs and each vessel alone, in turn
+// (blocks of 100 ticks, so that both see the same machine); the median tick of each
+nlohmann::json bench_pairs(int traffic, int ticks) {
+  const std::shared_ptr<const session::SessionSetup> setup = crowded_setup(traffic);
+  world::WorldState paired = setup->initial.world;
+  world::WorldState alone = setup->initial.world;
+  world::World paired_stepper(*setup->port);
+  world::World alone_stepper(*setup->port);
+  alone_stepper.step_in_pairs(false);
+  paired_stepper.reserve(paired.vessels.size());
+  alone_stepper.reserve(alone.vessels.size());
+  std::vector<world::Event> events;
+  std::vector<double> paired_ms;
+  std::vector<double> alone_ms;
+  constexpr int kBlock = 100;
+  const auto block = [&](world::World& stepper, world::WorldState& state, int count) {
+    const auto start = Clock::now();
+    for (int i = 0; i < count; ++i) stepper.step(state, events);
+    events.clear();
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / count;
+  };
+  for (int done = 0; done < ticks; done += kBlock) {
+    const int count = std::min(kBlock, ticks - done);
+    paired_ms.push_back(block(paired_stepper, paired, count));
+    alone_ms.push_back(block(alone_stepper, alone, count));
+  }
+  const double paired_p50 = percentile(paired_ms, 0.5);
+  const double alone_p50 = percentile(alone_ms, 0.5);
+  return {{"vessels", paired.vessels.size()},
+          {"ticks", ticks},
+          {"pairs_tick_p50_ms", paired_p50},
+          {"alone_tick_p50_ms", alone_p50},
+          {"pairs_over_alone", paired_p50 / alone_p50},
+          {"same_bits", same_bits(paired, alone)}};
+}
+
 nlohmann::json bench_busy_port(int ticks) {
   session::Session session(session::load_scenario(repo_path("scenarios/salerno_busy_port.json")));
   session::SessionEvent event;
@@ -118,6 +173,7 @@ int main(int argc, char** argv) {
   try {
     nlohmann::json out = {{"benchmark", "world"},
                           {"crowded", bench_ticks(traffic, ticks)},
+                          {"crowded_world_pairs", bench_pairs(traffic, ticks)},
                           {"busy_port", bench_busy_port(ticks)}};
     std::cout << out.dump(2) << "\n";
   } catch (const std::exception& error) {

@@ -42,6 +42,11 @@ class World {
   /// Grows the scratch buffers for `vessel_count` vessels (so the next steps do not allocate).
   void reserve(std::size_t vessel_count);
 
+  /// Whether step() steps the vessels of one ship model two at a time, side by side in vector
+  /// lanes (sim::step_pair(); on by default) or every vessel alone. The results are the same
+  /// bit for bit either way; off is for measuring what the pairs gain.
+  void step_in_pairs(bool on) { pairs_ = on; }
+
   /// Advances `state` by one tick of state.dt_s and appends the events raised to `out`.
   /// Never throws for a state whose weather passes weather_error().
   void step(WorldState& state, std::vector<Event>& out);
@@ -74,6 +79,7 @@ class World {
   std::vector<SweepEntry> sweep_;
   std::vector<Moving> moving_;       // this tick's stepping vessels, in vessel order
   std::vector<std::size_t> single_;  // entries of moving_ still waiting for a partner
+  bool pairs_ = true;                // see step_in_pairs()
 };
 
 }  // namespace lastmile::world
