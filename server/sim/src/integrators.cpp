@@ -501,6 +501,12 @@ class PairSeakeeping {
 bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
                const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
                const EnvSample& env_b, double dt_s) {
+  if (&a == &b) {
+    // one ship twice: two steps in a row
+    step(params, a, controls_a, env_a, dt_s, Integrator::rk4);
+    step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
+    return false;
+  }
   ShipState end_a = a;
   ShipState end_b = b;
   advance_actuators(params, end_a, controls_a, dt_s);

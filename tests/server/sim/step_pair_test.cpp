@@ -166,6 +166,17 @@ TEST_CASE("step_pair steps heave, pitch and roll in waves beside the lanes, with
   }
 }
 
+TEST_CASE("step_pair of one ship with itself steps it twice") {
+  const ShipParams ship = load_ship("kcs.json");
+  const Lane lane = turning(ship, 6.0, 20.0, calm_water(ship));
+  ShipState twice = lane.state;
+  ShipState alone = lane.state;
+  CHECK_FALSE(step_pair(ship, twice, lane.controls, lane.env, twice, lane.controls, lane.env, 0.1));
+  step(ship, alone, lane.controls, lane.env, 0.1, Integrator::rk4);
+  step(ship, alone, lane.controls, lane.env, 0.1, Integrator::rk4);
+  CHECK(first_difference(twice, alone).empty());
+}
+
 TEST_CASE("step_pair keeps in the lanes a turn so tight that r L exceeds the speed") {
   const ShipParams ship = load_ship("kcs.json");
   const Lane a = turning(ship, 6.0, 20.0, calm_water(ship));
