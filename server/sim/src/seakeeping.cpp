@@ -1,7 +1,9 @@
 #include "lastmile/sim/seakeeping.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <complex>
 #include <sstream>
 
@@ -126,9 +128,16 @@ double roll_moment_over_restoring(const SeakeepingParams& params, const ModelCon
          constants.roll_restoring_Nmprad;
 }
 
+// the Smith factor exp(-k T) of wave number k on a ship of `params`
+double smith_factor(const SeakeepingParams& params, double k) {
+  return std::exp(-k * params.draught_m);
+}
+
+// (`kappa`: smith_factor() of the component's wave number)
 ComponentResponse component_response(const SeakeepingParams& params,
                                      const ModelConstants& constants, double frequency_radps,
-                                     double speed_mps, double heading_rad, double from_rad) {
+                                     double speed_mps, double heading_rad, double from_rad,
+                                     double kappa) {
   ComponentResponse out;
   const double k = wave_number_radpm(frequency_radps);
   const double relative_rad = heading_rad - (from_rad + kPi);  // Jensen's beta
@@ -144,7 +153,6 @@ ComponentResponse component_response(const SeakeepingParams& params,
   const double f = std::hypot(1.0 - k * params.draught_m, damping_s * frequency_radps);
   const double k_along = k * cos_mu;
   const double half_length = 0.5 * std::abs(k_along) * params.length_m;
-  const double kappa = std::exp(-k * params.draught_m);
   const double heave_force = kappa * f * sinc(half_length);
   const double pitch_force = kappa * f * k_along * pitch_shape(half_length);
   const Complex vertical =
@@ -168,7 +176,31 @@ ComponentResponse component_response(const SeakeepingParams& params,
 ComponentResponse component_response(const SeakeepingParams& params, const WaveComponent& wave,
                                      double speed_mps, double heading_rad) {
   return component_response(params, model_constants(params), wave.frequency_radps, speed_mps,
-                            heading_rad, wave.from_rad);
+                            heading_rad, wave.from_rad,
+                            smith_factor(params, wave_number_radpm(wave.frequency_radps)));
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// whether a and b hold the same numbers, bit for bit
+bool same_model(const SeakeepingParams& a, const SeakeepingParams& b) {
+  return same_bits(a.length_m, b.length_m) && same_bits(a.breadth_m, b.breadth_m) &&
+         same_bits(a.draught_m, b.draught_m) &&
+         same_bits(a.block_coefficient, b.block_coefficient) &&
+         same_bits(a.displacement_m3, b.displacement_m3) &&
+         same_bits(a.water_density_kgpm3, b.water_density_kgpm3) &&
+         same_bits(a.gm_transverse_m, b.gm_transverse_m) &&
+         same_bits(a.roll_natural_period_s, b.roll_natural_period_s) &&
+         same_bits(a.roll_viscous_damping_ratio, b.roll_viscous_damping_ratio) &&
+         a.roll_excitation == b.roll_excitation;
+}
+
+bool same_wave(const WaveComponent& a, const WaveComponent& b) {
+  return same_bits(a.amplitude_m, b.amplitude_m) &&
+         same_bits(a.frequency_radps, b.frequency_radps) && same_bits(a.from_rad, b.from_rad) &&
+         same_bits(a.phase_rad, b.phase_rad);
 }
 
 // forcing (cos, sin coefficients) that gives `response` through the constant oscillator
@@ -267,27 +299,42 @@ SeakeepingExcitation seakeeping_excitation(const SeakeepingParams& params, const
 
 void build_seakeeping_excitation(SeakeepingExcitation& out, const SeakeepingParams& params,
                                  const WaveField& waves, double speed_mps, double heading_rad) {
-  out.heave = heave_oscillator(params);
-  out.pitch = pitch_oscillator(params);
-  out.roll = roll_oscillator(params);
+  // what the last build left that depends on the model and the waves alone is reused
+  const bool same_ship = out.built && same_model(out.built_params, params);
+  const std::size_t reusable = same_ship ? out.count : 0;
+  if (!same_ship) {
+    out.heave = heave_oscillator(params);
+    out.pitch = pitch_oscillator(params);
+    out.roll = roll_oscillator(params);
+    out.built_params = params;
+  }
+  out.built = true;
   out.speed_mps = speed_mps;
   out.heading_rad = heading_rad;
   // terms a larger sea left beyond the new count are cleared: `out` equals what
   // seakeeping_excitation() returns
   const std::size_t count = std::min(waves.count, kMaxWaveComponents);
-  for (std::size_t i = count; i < out.count; ++i) out.terms[i] = {};
+  for (std::size_t i = count; i < out.count; ++i) {
+    out.terms[i] = {};
+    out.built_waves[i] = {};
+    out.smith_factors[i] = 0.0;
+  }
   out.count = count;
   const ModelConstants constants = model_constants(params);
   for (std::size_t i = 0; i < out.count; ++i) {
     const WaveComponent& c = waves.components[i];
-    const ComponentResponse r = component_response(params, constants, c.frequency_radps, speed_mps,
-                                                   heading_rad, c.from_rad);
     SeakeepingExcitation::Term& term = out.terms[i];
-    const double k = wave_number_radpm(c.frequency_radps);
-    term.frequency_radps = c.frequency_radps;
-    term.k_north_radpm = k * std::cos(c.from_rad);
-    term.k_east_radpm = k * std::sin(c.from_rad);
-    term.phase_rad = c.phase_rad;
+    if (!(i < reusable && same_wave(out.built_waves[i], c))) {
+      const double k = wave_number_radpm(c.frequency_radps);
+      term.frequency_radps = c.frequency_radps;
+      term.k_north_radpm = k * std::cos(c.from_rad);
+      term.k_east_radpm = k * std::sin(c.from_rad);
+      term.phase_rad = c.phase_rad;
+      out.built_waves[i] = c;
+      out.smith_factors[i] = smith_factor(params, k);
+    }
+    const ComponentResponse r = component_response(params, constants, c.frequency_radps, speed_mps,
+                                                   heading_rad, c.from_rad, out.smith_factors[i]);
     equivalent_forcing(r.heave_mpm, out.heave, c.amplitude_m, r.encounter_radps, term.heave_cos_m,
                        term.heave_sin_m);
     equivalent_forcing(r.pitch_radpm, out.pitch, c.amplitude_m, r.encounter_radps,

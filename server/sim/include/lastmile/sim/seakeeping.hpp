@@ -160,6 +160,17 @@ struct SeakeepingExcitation {
   double speed_mps = 0.0;
   /// Heading the terms were built for [rad, clockwise from north].
   double heading_rad = 0.0;
+  /// What build_seakeeping_excitation() built the terms from, so that building again in place
+  /// for another speed or heading reuses what depends on the model and the waves alone (the
+  /// oscillators, each term's wave numbers and Smith factor exp(-k T)); the same bits as a
+  /// fresh build. `built` false: nothing to reuse.
+  bool built = false;
+  /// The model the oscillators and Smith factors are of.
+  SeakeepingParams built_params;
+  /// The wave component of each term.
+  std::array<WaveComponent, kMaxWaveComponents> built_waves{};
+  /// exp(-k T) of each term's wave number k and the model's draught T.
+  std::array<double, kMaxWaveComponents> smith_factors{};
 };
 
 /// Empty string when every field of `params` is in range, otherwise a message naming the first
