@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -397,4 +398,59 @@ TEST_CASE("an excitation stays current for small changes of speed and heading on
   CHECK(seakeeping_excitation_is_current(e, 5.01, deg_to_rad(0.1)));
   CHECK_FALSE(seakeeping_excitation_is_current(e, 5.1, deg_to_rad(359.95)));
   CHECK_FALSE(seakeeping_excitation_is_current(e, 5.0, deg_to_rad(1.0)));
+}
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// the first term whose numbers differ from b's in any bit, or -1 (also for a count or
+// oscillator that differs: -2)
+int first_different_term(const SeakeepingExcitation& a, const SeakeepingExcitation& b) {
+  if (a.count != b.count || !same_bits(a.heave.damping_ratio, b.heave.damping_ratio) ||
+      !same_bits(a.roll.damping_ratio, b.roll.damping_ratio) ||
+      !same_bits(a.roll.natural_frequency_radps, b.roll.natural_frequency_radps)) {
+    return -2;
+  }
+  for (std::size_t i = 0; i < a.count; ++i) {
+    const SeakeepingExcitation::Term& x = a.terms[i];
+    const SeakeepingExcitation::Term& y = b.terms[i];
+    const double xs[] = {x.frequency_radps, x.k_north_radpm, x.k_east_radpm, x.phase_rad,
+                         x.heave_cos_m, x.heave_sin_m, x.pitch_cos_rad, x.pitch_sin_rad,
+                         x.roll_cos_rad, x.roll_sin_rad};
+    const double ys[] = {y.frequency_radps, y.k_north_radpm, y.k_east_radpm, y.phase_rad,
+                         y.heave_cos_m, y.heave_sin_m, y.pitch_cos_rad, y.pitch_sin_rad,
+                         y.roll_cos_rad, y.roll_sin_rad};
+    if (std::memcmp(xs, ys, sizeof xs) != 0) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("an excitation built again in place has the bits of a fresh one") {
+  const SeakeepingParams kcs;
+  SeakeepingParams deeper = kcs;
+  deeper.draught_m = 11.5;
+  const WaveField sea = irregular_sea(2.0, 9.0, 0.4, SpectrumShape{}, 24, 5);
+  const WaveField swell = regular_wave(1.0, 12.0, 2.0);
+  SeakeepingExcitation reused;
+  // a turn, then another ship model, a smaller sea and the larger one again
+  struct Build {
+    const SeakeepingParams* params;
+    const WaveField* waves;
+    double speed_mps;
+    double heading_rad;
+  };
+  const Build builds[] = {{&kcs, &sea, 6.0, 0.1},     {&kcs, &sea, 6.0, 0.104},
+                          {&kcs, &sea, 5.9, 0.3},     {&deeper, &sea, 5.9, 0.3},
+                          {&deeper, &swell, 5.0, 1.0}, {&deeper, &sea, 5.0, 1.0},
+                          {&kcs, &swell, 4.0, 2.0},   {&kcs, &sea, 4.0, 2.5}};
+  for (const Build& b : builds) {
+    CAPTURE(b.heading_rad);
+    build_seakeeping_excitation(reused, *b.params, *b.waves, b.speed_mps, b.heading_rad);
+    const SeakeepingExcitation fresh =
+        seakeeping_excitation(*b.params, *b.waves, b.speed_mps, b.heading_rad);
+    CHECK(first_different_term(reused, fresh) == -1);
+  }
 }
