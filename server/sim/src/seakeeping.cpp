@@ -72,12 +72,26 @@ double roll_wave_damping_per_length(const SeakeepingParams& params, double encou
   const double area_m2 = params.block_coefficient * breadth_m * params.draught_m;
   const double scale = params.water_density_kgpm3 * area_m2 * breadth_m * breadth_m *
                        std::sqrt(2.0 * kGravity_mps2 / breadth_m);
-  return scale * a * std::exp(b * std::pow(omega_hat, -1.3)) * std::pow(omega_hat, d);
+  // w^-1.3 and w^d from one logarithm
+  const double log_omega = std::log(omega_hat);
+  return scale * a * std::exp(b * std::exp(-1.3 * log_omega)) * std::exp(d * log_omega);
 }
 
 // critical roll damping 2 sqrt(C44 I44) = C44 T_N / pi [N m s / rad]
 double roll_critical_damping(const SeakeepingParams& params) {
   return roll_restoring_Nmprad(params) * params.roll_natural_period_s / kPi;
+}
+
+// sqrt(a^2 + b^2) for the moderate values of the responses (std::hypot guards against overflow
+// and underflow at several times the cost)
+double magnitude(double a, double b) { return std::sqrt(a * a + b * b); }
+
+// n / d as n conj(d) / |d|^2 (libgcc's general complex division guards against overflow at
+// several times the cost; the oscillator operators d here are of order one)
+Complex divide(const Complex& n, const Complex& d) {
+  const double inv_norm = 1.0 / (d.real() * d.real() + d.imag() * d.imag());
+  return {(n.real() * d.real() + n.imag() * d.imag()) * inv_norm,
+          (n.imag() * d.real() - n.real() * d.imag()) * inv_norm};
 }
 
 // 1 - (w/wn)^2 + i c w of x''/wn^2 + c x' + x = f at signed encounter frequency w
@@ -150,15 +164,15 @@ ComponentResponse component_response(const SeakeepingParams& params,
   // G = kappa f 24 / (k_e^2 L^3) (sin(k_e L/2) - k_e L/2 cos(k_e L/2)), k_e = k |cos mu|,
   // f = sqrt((1 - kT)^2 + (A^2 / (k B alpha^3))^2) and the Smith factor kappa = exp(-k T)
   const double damping_s = vertical_damping_s(params, encounter_abs);
-  const double f = std::hypot(1.0 - k * params.draught_m, damping_s * frequency_radps);
+  const double f = magnitude(1.0 - k * params.draught_m, damping_s * frequency_radps);
   const double k_along = k * cos_mu;
   const double half_length = 0.5 * std::abs(k_along) * params.length_m;
   const double heave_force = kappa * f * sinc(half_length);
   const double pitch_force = kappa * f * k_along * pitch_shape(half_length);
   const Complex vertical =
       oscillator_operator(constants.heave_natural_radps, damping_s, out.encounter_radps);
-  out.heave_mpm = -heave_force / vertical;                        // z down: -cos(phase)
-  out.pitch_radpm = Complex(0.0, -1.0) * pitch_force / vertical;  // sin(phase)
+  out.heave_mpm = divide(Complex(-heave_force, 0.0), vertical);   // z down: -cos(phase)
+  out.pitch_radpm = divide(Complex(0.0, -pitch_force), vertical);  // -i G: sin(phase)
 
   // roll, eq. 25 divided by C44, with B44 = L b44(omega_e) + viscous part
   const double sectional = roll_wave_damping_per_length(params, encounter_abs);
@@ -169,7 +183,7 @@ ComponentResponse component_response(const SeakeepingParams& params,
       constants.roll_restoring_Nmprad;
   const Complex rolling =
       oscillator_operator(constants.roll_natural_radps, roll_damping_s, out.encounter_radps);
-  out.roll_radpm = Complex(0.0, -1.0) * moment / rolling;  // sin(phase)
+  out.roll_radpm = divide(Complex(0.0, -moment), rolling);  // -i M: sin(phase)
   return out;
 }
 
