@@ -205,8 +205,10 @@ template <class T, class F>
 inline BasicThrustPolynomial<T> thrust_polynomial(const PropellerParams& p, T n_rps,
                                                   T pitch_ratio, F& fallback) {
   const T nD = n_rps * p.diameter_m;
-  if (rare(!(n_rps >= 0.0), fallback)) return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
-  return {p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD, p.k_1 * nD};
+  if (!rare(!(n_rps >= 0.0), fallback)) {
+    return {p.k_0 * (pitch_ratio / p.design_pitch_ratio) * nD * nD, p.k_1 * nD};
+  }
+  return {-p.kt_astern_0 * nD * nD, p.kt_astern_1 * nD};
 }
 
 /// thrust_polynomial() of one ship.
