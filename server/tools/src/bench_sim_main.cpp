@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,11 @@ namespace tools = lastmile::tools;
 
 constexpr double kTargetStepsPerSecond = 5.0e6;
 constexpr double kTargetTrial_ms = 4.0;
-constexpr long kThroughputSteps = 1000000;
-constexpr int kThroughputRepetitions = 3;
-constexpr int kTrialRepetitions = 25;
+constexpr long kThroughputSteps = 500000;
+constexpr int kTrialRepetitions = 3;  // per placement
+/// Stack depths the measurements run at (see over_placements()).
+constexpr int kPlacements = 16;
+constexpr std::size_t kPlacementStep_B = 256;
 /// The MMG standard paper's KVLCC2 model test speed [m/s] (Yasukawa & Yoshimura 2015, 1.179).
 constexpr double kKvlcc2ModelSpeed_mps = 1.179;
 
@@ -35,11 +38,41 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Vessel-steps per second of step() (and the sea motion in waves), best of a few repetitions.
-double steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
-                        const sim::WaveField& waves, double speed_mps, double& sink) {
+/// run() with the stack `bytes` deeper (run must not be inlined here, so that its frame, and
+/// the states it keeps there, move down).
+template <class Run>
+[[gnu::noinline]] double at_depth(std::size_t bytes, const Run& run) {
+  volatile char* pad = static_cast<volatile char*>(__builtin_alloca(bytes + 1));
+  pad[0] = 0;
+  pad[bytes] = 0;
+  return run();
+}
+
+/// The best and the worst of a measurement's figures.
+struct Spread {
   double best = 0.0;
-  for (int rep = 0; rep < kThroughputRepetitions; ++rep) {
+  double worst = 0.0;
+};
+
+/// run() (a rate: larger is better) at kPlacements stack depths kPlacementStep_B apart, over
+/// 4 KB: the step's speed depends by up to a third on where the states lie relative to the
+/// ship's other data (loads that share the low 12 address bits with a pending store wait for
+/// it), and the binary's path and environment move the stack. Best and worst placement.
+template <class Run>
+Spread over_placements(const Run& run) {
+  Spread spread{0.0, std::numeric_limits<double>::infinity()};
+  for (int p = 0; p < kPlacements; ++p) {
+    const double rate = at_depth(static_cast<std::size_t>(p) * kPlacementStep_B, run);
+    spread.best = std::max(spread.best, rate);
+    spread.worst = std::min(spread.worst, rate);
+  }
+  return spread;
+}
+
+/// Vessel-steps per second of step() (and the sea motion in waves), best and worst placement.
+Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
+                        const sim::WaveField& waves, double speed_mps, double& sink) {
+  return over_placements([&]() __attribute__((noinline)) {
     sim::ShipState state;
     state.u_mps = speed_mps;
     state.n_rps = sim::self_propulsion_rps(ship, speed_mps, env);
@@ -56,20 +89,19 @@ double steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
       forcing.prepare(stage_env, state, static_cast<double>(k) * dt_s);
       sim::step(ship, state, controls, stage_env, dt_s, sim::Integrator::rk4);
     }
-    best = std::max(best, static_cast<double>(kThroughputSteps) / seconds_since(start));
+    const double rate = static_cast<double>(kThroughputSteps) / seconds_since(start);
     sink += state.north_m + state.seakeeping.z_m;
-  }
-  return best;
+    return rate;
+  });
 }
 
 /// Vessel-steps per second of step_pair(): two ships of the same parameters side by side, with
-/// the rudder 20 deg to either side, best of a few repetitions; `lanes` gets the share of the
+/// the rudder 20 deg to either side, best and worst placement; `lanes` gets the share of the
 /// pair's steps that ran in the vector lanes.
-double pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
+Spread pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
                              const sim::WaveField& waves, double speed_mps, double& lanes,
                              double& sink) {
-  double best = 0.0;
-  for (int rep = 0; rep < kThroughputRepetitions; ++rep) {
+  return over_placements([&]() __attribute__((noinline)) {
     sim::ShipState state[2];
     sim::ShipControls controls[2];
     for (int i = 0; i < 2; ++i) {
@@ -96,15 +128,16 @@ double pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& 
         ++in_lanes;
       }
     }
-    best = std::max(best, static_cast<double>(2 * pair_steps) / seconds_since(start));
+    const double rate = static_cast<double>(2 * pair_steps) / seconds_since(start);
     lanes = static_cast<double>(in_lanes) / static_cast<double>(pair_steps);
     sink += state[0].north_m + state[1].north_m;
-  }
-  return best;
+    return rate;
+  });
 }
 
-/// Wall times [ms] of the 250 s KVLCC2 model turning trial at dt = 0.01 s, sorted.
-std::vector<double> trial_times_ms(const sim::ShipParams& ship, double& sink) {
+/// Wall time [ms] of the 250 s KVLCC2 model turning trial at dt = 0.01 s: the best of
+/// kTrialRepetitions runs, at the best and at the worst placement.
+Spread trial_times_ms(const sim::ShipParams& ship, double& sink) {
   tools::TrialConditions c;
   c.approach_speed_mps = kKvlcc2ModelSpeed_mps;
   c.approach_rps = sim::self_propulsion_rps(ship, c.approach_speed_mps, c.env);
@@ -114,15 +147,18 @@ std::vector<double> trial_times_ms(const sim::ShipParams& ship, double& sink) {
   c.duration_s = 250.0;
   tools::ManoeuvreSpec turn;
   turn.rudder_rad = deg_to_rad(35.0);
-  std::vector<double> times;
-  for (int rep = 0; rep < kTrialRepetitions; ++rep) {
-    const Clock::time_point start = Clock::now();
-    const tools::TrialRun run = tools::run_trial(ship, turn, c);
-    times.push_back(1e3 * seconds_since(start));
-    sink += run.series.back().x_m;
-  }
-  std::sort(times.begin(), times.end());
-  return times;
+  // as rates (1 / ms), so that over_placements() picks the fastest
+  const Spread rates = over_placements([&]() __attribute__((noinline)) {
+    double best_ms = std::numeric_limits<double>::infinity();
+    for (int rep = 0; rep < kTrialRepetitions; ++rep) {
+      const Clock::time_point start = Clock::now();
+      const tools::TrialRun run = tools::run_trial(ship, turn, c);
+      best_ms = std::min(best_ms, 1e3 * seconds_since(start));
+      sink += run.series.back().x_m;
+    }
+    return 1.0 / best_ms;
+  });
+  return {1.0 / rates.best, 1.0 / rates.worst};
 }
 
 /// The 1, 5 and 15 minute load averages from /proc/loadavg, or a note where they cannot be
@@ -162,39 +198,42 @@ int main(int argc, char** argv) {
     full.current_set_rad = deg_to_rad(120.0);
     full.depth_m = 1.5 * kcs.draft_m;
     const sim::WaveField wave = sim::regular_wave(1.5, 9.0, deg_to_rad(30.0));
-    const double full_rate = steps_per_second(kcs, full, wave, kcs_speed_mps, sink);
-    const double calm_rate =
+    const Spread full_rate = steps_per_second(kcs, full, wave, kcs_speed_mps, sink);
+    const Spread calm_rate =
         steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, sink);
-    std::printf("own-ship model, RK4, one core (%s, %ld steps, best of %d):\n", kcs.name.c_str(),
-                kThroughputSteps, kThroughputRepetitions);
+    std::printf("own-ship model, RK4, one core (%s, %ld steps at each of %d stack placements "
+                "%zu B apart; best placement, worst in brackets):\n",
+                kcs.name.c_str(), kThroughputSteps, kPlacements, kPlacementStep_B);
     std::printf(
-        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s"
+        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e)\n",
-        full_rate, kTargetStepsPerSecond);
+        full_rate.best, full_rate.worst, kTargetStepsPerSecond);
     std::printf(
-        "  calm deep water:                                      %.3g vessel-steps/s"
+        "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e)\n",
-        calm_rate, kTargetStepsPerSecond);
+        calm_rate.best, calm_rate.worst, kTargetStepsPerSecond);
     double lanes = 0.0;
-    const double pair_full_rate = pair_steps_per_second(kcs, full, wave, kcs_speed_mps, lanes,
-                                                        sink);
+    const Spread pair_full_rate =
+        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, lanes, sink);
     const double full_lanes = lanes;
-    const double pair_calm_rate =
+    const Spread pair_calm_rate =
         pair_steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, lanes, sink);
     std::printf(
         "two ships at a time, side by side (step_pair(), vector lanes; the same bits as step()):\n"
-        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s"
-        "   (target >= %.0e; %.0f %% in the lanes; %.2f times step())\n",
-        pair_full_rate, kTargetStepsPerSecond, 100.0 * full_lanes, pair_full_rate / full_rate);
+        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s (%.3g)"
+        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+        pair_full_rate.best, pair_full_rate.worst, kTargetStepsPerSecond, 100.0 * full_lanes,
+        pair_full_rate.best / full_rate.best);
     std::printf(
-        "  calm deep water:                                      %.3g vessel-steps/s"
-        "   (target >= %.0e; %.0f %% in the lanes; %.2f times step())\n",
-        pair_calm_rate, kTargetStepsPerSecond, 100.0 * lanes, pair_calm_rate / calm_rate);
-    const std::vector<double> t = trial_times_ms(kvlcc2, sink);
+        "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
+        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+        pair_calm_rate.best, pair_calm_rate.worst, kTargetStepsPerSecond, 100.0 * lanes,
+        pair_calm_rate.best / calm_rate.best);
+    const Spread t = trial_times_ms(kvlcc2, sink);
     std::printf("%s turning trial, 35 deg rudder, 250 s at dt 0.01 s (25000 RK4 steps):\n",
                 kvlcc2.name.c_str());
-    std::printf("  best %.3f ms, median %.3f ms of %d runs   (target <= %.0f ms)\n", t.front(),
-                t[t.size() / 2], kTrialRepetitions, kTargetTrial_ms);
+    std::printf("  %.3f ms (%.3f), best of %d runs at each placement   (target <= %.0f ms)\n",
+                t.best, t.worst, kTrialRepetitions, kTargetTrial_ms);
     std::printf("load average after: %s (2 cores are shared: take the best of several runs)\n",
                 load_average().c_str());
     std::printf("(checksum %.6g)\n", sink);
