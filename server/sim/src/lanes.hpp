@@ -5,9 +5,9 @@
 /// IEEE operation of double on each lane, in the order the source gives: a lane's result is
 /// the same, bit for bit, as the scalar code's (the build contracts no multiply-adds: ISO C++
 /// mode). The helpers below (select(), sqrt_of(), ...) have double overloads too, so that the
-/// force kernels are written once for both, and a kernel's rare branches (rest, astern, a
-/// polynomial out of its range) are taken in place by the scalar code and only noted by the
-/// lanes (LaneFallback), whose caller then steps both ships with the scalar code instead.
+/// force kernels are written once for both, and a kernel's rare branches (rest, astern, calm
+/// air) are taken in place by the scalar code and only noted by the lanes (LaneFallback), whose
+/// caller then steps both ships with the scalar code instead.
 
 #include <algorithm>
 #include <bit>
@@ -26,8 +26,6 @@ struct Mask2 {
   using Bits = std::int64_t __attribute__((vector_size(16)));
   Bits bits;
   friend Mask2 operator!(Mask2 m) { return {~m.bits}; }
-  friend Mask2 operator||(Mask2 a, Mask2 b) { return {a.bits | b.bits}; }
-  friend Mask2 operator&&(Mask2 a, Mask2 b) { return {a.bits & b.bits}; }
 };
 
 /// True where any lane is true.

@@ -182,8 +182,8 @@ void World::step_vessels(WorldState& state, std::vector<Event>& out) {
 }
 
 // Every vessel of moving_ by one RK4 step: two vessels of the same ship model at a time by
-// sim::step_pair() (the same bits as one at a time, in about two thirds of the time), in
-// vessel order, the rest one by one.
+// sim::step_pair() (the same bits as one at a time; about three quarters of the model's time
+// in calm water or wind, nine tenths in waves), in vessel order, the rest one by one.
 void World::step_models(WorldState& state) {
   single_.clear();
   for (std::size_t i = 0; i < moving_.size(); ++i) {
