@@ -16,7 +16,7 @@ add_dependencies(lastmile_bridge_console_tests lastmile-console-emu)
 if(LASTMILE_BUILD_BRIDGE)
   # lastmile-bridge under Xvfb: screenshots of known states, and end to end with the server
   lastmile_add_test(lastmile_bridge_visual_tests
-    SOURCES bridge_screenshot_test.cpp bridge_panels_screenshot_test.cpp
+    SOURCES bridge_screenshot_test.cpp bridge_panels_screenshot_test.cpp xvfb_display_test.cpp
     DEPS lastmile_world lastmile_bridge_core lastmile_bridge_osg nlohmann_json::nlohmann_json
     LABELS bridge)
   target_compile_definitions(lastmile_bridge_visual_tests PRIVATE

@@ -186,6 +186,7 @@ void World::step_vessels(WorldState& state, std::vector<Event>& out) {
 // in calm water or wind, nine tenths in waves), in vessel order, the rest one by one.
 void World::step_models(WorldState& state) {
   single_.clear();
+  pairs_last_step_ = 0;
   for (std::size_t i = 0; i < moving_.size(); ++i) {
     const sim::ShipParams* params = state.vessels[moving_[i].index].params.get();
     std::size_t partner = single_.size();
@@ -204,6 +205,7 @@ void World::step_models(WorldState& state) {
     single_.erase(single_.begin() + static_cast<std::ptrdiff_t>(partner));
     sim::step_pair(*params, state.vessels[a.index].state, a.controls, a.env,
                    state.vessels[b.index].state, b.controls, b.env, state.dt_s);
+    ++pairs_last_step_;
   }
   for (const std::size_t i : single_) {
     Moving& m = moving_[i];

@@ -87,15 +87,28 @@ TEST_CASE("ships of one model, stepped two at a time, move as each would alone")
   WorldState together = make_world_state(0.05, 7);
   weather(together);
   for (int i = 0; i < 4; ++i) place(together, i);
+  WorldState unpaired = together;
   World stepper(salerno());
   std::vector<Event> events;
   test::run_for(stepper, together, 120.0, events);
+  // three KCS: one pair and one alone, and the tug alone
+  CHECK(stepper.pairs_last_step() == 1);
+  World alone_stepper(salerno());
+  alone_stepper.step_in_pairs(false);
+  test::run_for(alone_stepper, unpaired, 120.0, events);
+  CHECK(alone_stepper.pairs_last_step() == 0);
+  for (int i = 0; i < 4; ++i) {
+    CAPTURE(i);
+    CHECK(same_bits(together.vessels[static_cast<std::size_t>(i)].state,
+                    unpaired.vessels[static_cast<std::size_t>(i)].state));
+  }
   for (int i = 0; i < 4; ++i) {
     CAPTURE(i);
     WorldState alone = make_world_state(0.05, 7);
     weather(alone);
     place(alone, i);
     test::run_for(stepper, alone, 120.0, events);
+    CHECK(stepper.pairs_last_step() == 0);
     CHECK(same_bits(together.vessels[static_cast<std::size_t>(i)].state, alone.vessels[0].state));
     CHECK(alone.vessels[0].state.u_mps > 1.0);
   }

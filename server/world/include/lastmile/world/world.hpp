@@ -47,6 +47,10 @@ class World {
   /// bit for bit either way; off is for measuring what the pairs gain.
   void step_in_pairs(bool on) { pairs_ = on; }
 
+  /// How many pairs of vessels the last step() stepped side by side (each pair is two
+  /// vessel-steps); the other moving vessels stepped alone.
+  std::size_t pairs_last_step() const { return pairs_last_step_; }
+
   /// Advances `state` by one tick of state.dt_s and appends the events raised to `out`.
   /// Never throws for a state whose weather passes weather_error().
   void step(WorldState& state, std::vector<Event>& out);
@@ -80,6 +84,7 @@ class World {
   std::vector<Moving> moving_;       // this tick's stepping vessels, in vessel order
   std::vector<std::size_t> single_;  // entries of moving_ still waiting for a partner
   bool pairs_ = true;                // see step_in_pairs()
+  std::size_t pairs_last_step_ = 0;  // see pairs_last_step()
 };
 
 }  // namespace lastmile::world
