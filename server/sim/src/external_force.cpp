@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "lastmile/sim/ship_model.hpp"
 #include "model_detail.hpp"
@@ -51,32 +52,48 @@ WindConstants wind_constants(const WindParams& wind, double air_density_kgpm3) {
 
 namespace {
 
-StepEnvironment compute_step_environment(const ShipParams& params, const EnvSample& env) {
-  // cosine and sine of the last angles seen on this thread (exact inputs, so a hit returns
-  // the very same values; the current and wind directions seldom change between steps)
-  struct TrigMemo {
-    double angle_rad = 0.0;
-    double cos = 1.0;
-    double sin = 0.0;
-  };
-  thread_local TrigMemo current_memo;
+// cosine and sine of the last angle seen on this thread for one use (exact inputs, so a hit
+// returns the very same values; the current and wind directions seldom change between steps)
+struct TrigMemo {
+  double angle_rad = 0.0;
+  double cos = 1.0;
+  double sin = 0.0;
+  const TrigMemo& at(double angle) {
+    if (angle_rad != angle) *this = {angle, std::cos(angle), std::sin(angle)};
+    return *this;
+  }
+};
+
+// What a step environment keeps from its sample: the ship's parameters (object and revision),
+// the depth, the densities, the wind's direction and whether it blows. The wind's speed enters
+// at each stage, so gusts do not change it; the current is set on every call (set_current()).
+struct StepEnvironmentKey {
+  const ShipParams* params = nullptr;
+  std::uint64_t revision = 0;
+  bool wind_blows = false;
+  double wind_from_rad = 0.0;
+  double depth_m = 0.0;
+  double water_density_kgpm3 = 0.0;
+  double air_density_kgpm3 = 0.0;
+  bool operator==(const StepEnvironmentKey&) const = default;
+};
+
+StepEnvironmentKey step_environment_key(const ShipParams& params, const EnvSample& env) {
+  return {&params,         params.derived.revision,   env.wind_speed_mps != 0.0,
+          env.wind_from_rad, env.depth_m, env.water_density_kgpm3, env.air_density_kgpm3};
+}
+
+// the part of a step environment that its key determines
+StepEnvironment compute_step_environment(const ShipParams& params, const EnvSample& env,
+                                         const StepEnvironmentKey& key) {
   thread_local TrigMemo wind_memo;
-  const auto trig = [](TrigMemo& memo, double angle_rad) -> const TrigMemo& {
-    if (memo.angle_rad != angle_rad) memo = {angle_rad, std::cos(angle_rad), std::sin(angle_rad)};
-    return memo;
-  };
   StepEnvironment e;
   e.forces = force_constants(params, shallow_water_factors(params, env.depth_m),
                              env.water_density_kgpm3);
-  if (env.current_speed_mps != 0.0) {
-    const TrigMemo& set = trig(current_memo, env.current_set_rad);
-    e.current_north_mps = env.current_speed_mps * set.cos;
-    e.current_east_mps = env.current_speed_mps * set.sin;
-  }
   e.wind = has_wind_areas(params.wind);
   if (e.wind) e.wind_constants = wind_constants(params.wind, env.air_density_kgpm3);
-  if (e.wind && env.wind_speed_mps != 0.0) {
-    const TrigMemo& from = trig(wind_memo, env.wind_from_rad);
+  if (e.wind && key.wind_blows) {
+    const TrigMemo& from = wind_memo.at(env.wind_from_rad);
     e.wind_cos_from = from.cos;
     e.wind_sin_from = from.sin;
   }
@@ -84,20 +101,17 @@ StepEnvironment compute_step_environment(const ShipParams& params, const EnvSamp
   return e;
 }
 
-// The exact inputs of a step environment: the ship's parameters (object and revision) and the
-// environment sample without its time and waves.
-struct StepEnvironmentKey {
-  const ShipParams* params = nullptr;
-  std::uint64_t revision = 0;
-  double wind_speed_mps = 0.0;
-  double wind_from_rad = 0.0;
-  double current_speed_mps = 0.0;
-  double current_set_rad = 0.0;
-  double depth_m = 0.0;
-  double water_density_kgpm3 = 0.0;
-  double air_density_kgpm3 = 0.0;
-  bool operator==(const StepEnvironmentKey&) const = default;
-};
+// the current over ground of `env` into `e`
+void set_current(StepEnvironment& e, const EnvSample& env) {
+  thread_local TrigMemo current_memo;
+  e.current_north_mps = 0.0;
+  e.current_east_mps = 0.0;
+  if (env.current_speed_mps != 0.0) {
+    const TrigMemo& set = current_memo.at(env.current_set_rad);
+    e.current_north_mps = env.current_speed_mps * set.cos;
+    e.current_east_mps = env.current_speed_mps * set.sin;
+  }
+}
 
 // A step environment computed on this thread, with the inputs it came from.
 struct StepEnvironmentMemo {
@@ -105,30 +119,34 @@ struct StepEnvironmentMemo {
   StepEnvironment env;
 };
 
-// memo slots per thread, chosen by the parameters' revision (several ships on one thread)
-constexpr std::size_t kStepEnvironmentMemos = 16;
+// memo slots per thread, chosen by the parameters' revision and the depth: the vessels of one
+// ship model in different depths (a port's traffic) keep their own slots
+constexpr std::size_t kStepEnvironmentMemoBits = 6;
+
+std::size_t memo_slot(const StepEnvironmentKey& key) {
+  std::uint64_t depth_bits = 0;
+  static_assert(sizeof depth_bits == sizeof key.depth_m);
+  std::memcpy(&depth_bits, &key.depth_m, sizeof depth_bits);
+  const std::uint64_t mixed =
+      (key.revision * 0x9E3779B97F4A7C15ULL) ^ (depth_bits * 0xC2B2AE3D27D4EB4FULL);
+  return static_cast<std::size_t>(mixed >> (64 - kStepEnvironmentMemoBits));
+}
 
 }  // namespace
 
 const StepEnvironment& step_environment(const ShipParams& params, const EnvSample& env) {
-  // a ship's surroundings seldom change between steps: a hit returns the very same values
-  thread_local std::array<StepEnvironmentMemo, kStepEnvironmentMemos> memos;
-  const StepEnvironmentKey key{&params,
-                               params.derived.revision,
-                               env.wind_speed_mps,
-                               env.wind_from_rad,
-                               env.current_speed_mps,
-                               env.current_set_rad,
-                               env.depth_m,
-                               env.water_density_kgpm3,
-                               env.air_density_kgpm3};
-  StepEnvironmentMemo& m = memos[params.derived.revision % kStepEnvironmentMemos];
+  // a ship's depth, densities and wind direction seldom change between steps: a hit returns
+  // the very same values
+  thread_local std::array<StepEnvironmentMemo, std::size_t{1} << kStepEnvironmentMemoBits> memos;
+  const StepEnvironmentKey key = step_environment_key(params, env);
+  StepEnvironmentMemo& m = memos[memo_slot(key)];
   if (!(m.key == key)) {
     m.key = key;
     // parameters never finalised (revision 0) are never found again
     if (key.revision == 0) m.key.params = nullptr;
-    m.env = compute_step_environment(params, env);
+    m.env = compute_step_environment(params, env, key);
   }
+  set_current(m.env, env);
   return m.env;
 }
 

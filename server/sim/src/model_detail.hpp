@@ -74,9 +74,11 @@ inline BasicStepEnvironment<Lanes2> zip(const StepEnvironment& a, const StepEnvi
 }
 
 /// The state-independent part of the environment for derivatives_with_heading(). The last
-/// ones computed on this thread are kept (several ships' worth, each with the exact inputs it
-/// came from: the parameters' object and revision, the sample but for its time and waves), so
-/// the reference holds until the next call on this thread.
+/// ones computed on this thread are kept, several ships' worth. Each keeps the exact inputs it
+/// came from: the parameters' object and revision, and the sample's depth, densities and wind
+/// direction, and whether the wind blows. Gusts (the wind's speed) and the current (set on
+/// every call) do not make it compute afresh. The reference holds until the next call on this
+/// thread.
 const StepEnvironment& step_environment(const ShipParams& params, const EnvSample& env);
 
 /// Below this relative wind speed [m/s] the wind force is zero.

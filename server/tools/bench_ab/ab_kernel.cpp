@@ -4,7 +4,9 @@
 // Uses only the model's public interface, which both revisions must have; so it sets up its
 // cases itself rather than through lastmile-bench-sim's code, which BASE_REV may lack (the
 // full environment is the benchmark's).
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -30,14 +32,17 @@ struct AbCase {
   double rudder_deg;
   double dt_s;
   bool full_environment;  // wind, current, shallow water and a regular wave
+  bool gusts;             // the wind's speed new at every step (as in a session's weather)
 };
 
 constexpr AbCase kCases[] = {
     {"KVLCC2 model, 35 deg, dt 0.01 s (the trial's steps)", "kvlcc2_model.json", 1.179, 35.0,
-     0.01, false},
-    {"KCS 18 kn, 20 deg, calm deep water", "kcs.json", 9.26, 20.0, 0.05, false},
+     0.01, false, false},
+    {"KCS 18 kn, 20 deg, calm deep water", "kcs.json", 9.26, 20.0, 0.05, false, false},
     {"KCS 18 kn, 20 deg, wind, current, h/T 1.5, regular wave", "kcs.json", 9.26, 20.0, 0.05,
-     true},
+     true, false},
+    {"KCS 18 kn, 20 deg, the same in gusts (wind speed new every step)", "kcs.json", 9.26, 20.0,
+     0.05, true, true},
 };
 
 }  // namespace
@@ -76,8 +81,15 @@ extern "C" double lastmile_ab_run(const char* ships_dir, int index, double* chec
   controls.pitch_ratio_order = ship.propeller.design_pitch_ratio;
   controls.rudder_order_rad = deg_to_rad(c.rudder_deg);
   lastmile::tools::WaveForcing forcing(ship, waves);
+  // gusts of up to 3 m/s about the mean wind, from a table (no libm call in the timed loop)
+  std::array<double, 64> wind_mps{};
+  for (std::size_t i = 0; i < wind_mps.size(); ++i) {
+    const double gust_mps = c.gusts ? 3.0 * std::sin(0.37 * static_cast<double>(i)) : 0.0;
+    wind_mps[i] = env.wind_speed_mps + gust_mps;
+  }
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < kSteps; ++k) {
+    env.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
     forcing.prepare(env, state, static_cast<double>(k) * c.dt_s);
     sim::step(ship, state, controls, env, c.dt_s, sim::Integrator::rk4);
   }

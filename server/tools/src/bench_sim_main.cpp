@@ -1,7 +1,9 @@
 // lastmile-bench-sim: throughput of the own-ship model and the wall time of a model-scale
 // turning trial, printed beside the targets of issue #2. A benchmark, never a test assertion.
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -69,9 +71,25 @@ Spread over_placements(const Run& run) {
   return spread;
 }
 
-/// Vessel-steps per second of step() (and the sea motion in waves), best and worst placement.
+/// Wind speeds [m/s] a step loop takes in turn: `mean_mps`, or with gusts of up to 3 m/s about
+/// it (a session's weather gusts at every tick), from a table so that the timed loops call no
+/// libm function for them.
+using GustTable = std::array<double, 64>;
+GustTable gust_table(double mean_mps, bool gusts) {
+  GustTable wind_mps{};
+  for (std::size_t i = 0; i < wind_mps.size(); ++i) {
+    const double gust_mps = gusts ? 3.0 * std::sin(0.37 * static_cast<double>(i)) : 0.0;
+    wind_mps[i] = mean_mps + gust_mps;
+  }
+  return wind_mps;
+}
+
+/// Vessel-steps per second of step() (and the sea motion in waves), best and worst placement;
+/// `gusts`: the wind's speed new at every step.
 Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
-                        const sim::WaveField& waves, double speed_mps, double& sink) {
+                        const sim::WaveField& waves, double speed_mps, bool gusts,
+                        double& sink) {
+  const GustTable wind_mps = gust_table(env.wind_speed_mps, gusts);
   return over_placements([&]() __attribute__((noinline)) {
     sim::ShipState state;
     state.u_mps = speed_mps;
@@ -86,6 +104,7 @@ Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
     const double dt_s = 0.05;
     const Clock::time_point start = Clock::now();
     for (long k = 0; k < kThroughputSteps; ++k) {
+      stage_env.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
       forcing.prepare(stage_env, state, static_cast<double>(k) * dt_s);
       sim::step(ship, state, controls, stage_env, dt_s, sim::Integrator::rk4);
     }
@@ -99,8 +118,9 @@ Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
 /// the rudder 20 deg to either side, best and worst placement; `lanes` gets the share of the
 /// pair's steps that ran in the vector lanes.
 Spread pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
-                             const sim::WaveField& waves, double speed_mps, double& lanes,
-                             double& sink) {
+                             const sim::WaveField& waves, double speed_mps, bool gusts,
+                             double& lanes, double& sink) {
+  const GustTable wind_mps = gust_table(env.wind_speed_mps, gusts);
   return over_placements([&]() __attribute__((noinline)) {
     sim::ShipState state[2];
     sim::ShipControls controls[2];
@@ -121,6 +141,8 @@ Spread pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& 
     long in_lanes = 0;
     const Clock::time_point start = Clock::now();
     for (long k = 0; k < pair_steps; ++k) {
+      env_0.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
+      env_1.wind_speed_mps = wind_mps[static_cast<std::size_t>(k + 17) % wind_mps.size()];
       forcing_0.prepare(env_0, state[0], static_cast<double>(k) * dt_s);
       forcing_1.prepare(env_1, state[1], static_cast<double>(k) * dt_s);
       if (sim::step_pair(ship, state[0], controls[0], env_0, state[1], controls[1], env_1,
@@ -198,9 +220,10 @@ int main(int argc, char** argv) {
     full.current_set_rad = deg_to_rad(120.0);
     full.depth_m = 1.5 * kcs.draft_m;
     const sim::WaveField wave = sim::regular_wave(1.5, 9.0, deg_to_rad(30.0));
-    const Spread full_rate = steps_per_second(kcs, full, wave, kcs_speed_mps, sink);
+    const Spread full_rate = steps_per_second(kcs, full, wave, kcs_speed_mps, false, sink);
+    const Spread gust_rate = steps_per_second(kcs, full, wave, kcs_speed_mps, true, sink);
     const Spread calm_rate =
-        steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, sink);
+        steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, false, sink);
     std::printf("own-ship model, RK4, one core (%s, %ld steps at each of %d stack placements "
                 "%zu B apart; best placement, worst in brackets):\n",
                 kcs.name.c_str(), kThroughputSteps, kPlacements, kPlacementStep_B);
@@ -209,21 +232,33 @@ int main(int argc, char** argv) {
         "   (target >= %.0e)\n",
         full_rate.best, full_rate.worst, kTargetStepsPerSecond);
     std::printf(
+        "  the same in gusts (the wind's speed new every step):  %.3g vessel-steps/s (%.3g)"
+        "   (target >= %.0e)\n",
+        gust_rate.best, gust_rate.worst, kTargetStepsPerSecond);
+    std::printf(
         "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e)\n",
         calm_rate.best, calm_rate.worst, kTargetStepsPerSecond);
     double lanes = 0.0;
     const Spread pair_full_rate =
-        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, lanes, sink);
+        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, false, lanes, sink);
     const double full_lanes = lanes;
-    const Spread pair_calm_rate =
-        pair_steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, lanes, sink);
+    const Spread pair_gust_rate =
+        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, true, lanes, sink);
+    const double gust_lanes = lanes;
+    const Spread pair_calm_rate = pair_steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(),
+                                                        kcs_speed_mps, false, lanes, sink);
     std::printf(
         "two ships at a time, side by side (step_pair(), vector lanes; the same bits as step()):\n"
         "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
         pair_full_rate.best, pair_full_rate.worst, kTargetStepsPerSecond, 100.0 * full_lanes,
         pair_full_rate.best / full_rate.best);
+    std::printf(
+        "  the same in gusts (the wind's speed new every step):  %.3g vessel-steps/s (%.3g)"
+        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+        pair_gust_rate.best, pair_gust_rate.worst, kTargetStepsPerSecond, 100.0 * gust_lanes,
+        pair_gust_rate.best / gust_rate.best);
     std::printf(
         "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <thread>
 
 #include "lastmile/core/units.hpp"
 #include "lastmile/sim/integrators.hpp"
@@ -231,6 +232,53 @@ TEST_CASE("step_pair leaves to step what the lanes do not carry, with the same b
     const int lanes = run_pair(tug, a, b, 300, 0.1);
     CHECK(lanes == (tug.bow_thruster.present ? 0 : 300));
   }
+}
+
+TEST_CASE("ships in gusts, a changing current and changing depths step as if their surroundings were computed afresh") {
+  // step() and step_pair() keep the state-independent part of a ship's surroundings between
+  // steps (per thread). The same steps, each on a new thread (nothing kept), are the reference.
+  const ShipParams ship = load_ship("kcs.json");
+  Lane a = turning(ship, 5.0, 20.0, windy_shallow(ship, 20.0, 60.0, 1.5));
+  Lane b = turning(ship, 5.0, -15.0, windy_shallow(ship, 12.0, 300.0, 3.0));
+  Lane paired_a = a;
+  Lane paired_b = b;
+  Lane fresh_a = a;
+  Lane fresh_b = b;
+  const auto vary = [&ship](int i, Lane& first, Lane& second) {
+    // gusts, with lulls to calm air; a current that drops out and veers; a second ship that
+    // moves between three depths
+    first.env.wind_speed_mps = i % 50 < 5 ? 0.0 : 10.0 + 3.0 * std::sin(0.37 * i);
+    first.env.current_speed_mps = i % 30 < 3 ? 0.0 : 0.5 + 0.2 * std::cos(0.11 * i);
+    first.env.current_set_rad = 3.0 + 0.01 * (i % 7);
+    second.env.wind_speed_mps = 12.0 + 2.0 * std::cos(0.23 * i);
+    second.env.depth_m = ship.draft_m * (1.3 + 0.2 * ((i / 40) % 3));
+  };
+  const double dt_s = 0.1;
+  int lanes = 0;
+  for (int i = 0; i < 600; ++i) {
+    CAPTURE(i);
+    vary(i, a, b);
+    vary(i, paired_a, paired_b);
+    vary(i, fresh_a, fresh_b);
+    step(ship, a.state, a.controls, a.env, dt_s, Integrator::rk4);
+    step(ship, b.state, b.controls, b.env, dt_s, Integrator::rk4);
+    if (step_pair(ship, paired_a.state, paired_a.controls, paired_a.env, paired_b.state,
+                  paired_b.controls, paired_b.env, dt_s)) {
+      ++lanes;
+    }
+    for (Lane* fresh : {&fresh_a, &fresh_b}) {
+      std::thread([&ship, fresh, dt_s] {
+        step(ship, fresh->state, fresh->controls, fresh->env, dt_s, Integrator::rk4);
+      }).join();
+    }
+    REQUIRE(first_difference(a.state, fresh_a.state) == "");
+    REQUIRE(first_difference(b.state, fresh_b.state) == "");
+    REQUIRE(first_difference(paired_a.state, fresh_a.state) == "");
+    REQUIRE(first_difference(paired_b.state, fresh_b.state) == "");
+    for (Lane* lane : {&a, &b, &paired_a, &paired_b, &fresh_a, &fresh_b}) lane->env.time_s += dt_s;
+  }
+  // calm air on one ship sends the pair to step() (see lanes.hpp); the rest runs in the lanes
+  CHECK(lanes > 500);
 }
 
 }  // namespace lastmile::sim::testing
