@@ -132,6 +132,15 @@ std::size_t memo_slot(const StepEnvironmentKey& key) {
   return static_cast<std::size_t>(mixed >> (64 - kStepEnvironmentMemoBits));
 }
 
+// `m` computed afresh for `key` (out of line: the hit path then saves no registers)
+[[gnu::noinline, gnu::cold]] void refill(StepEnvironmentMemo& m, const ShipParams& params,
+                                         const EnvSample& env, const StepEnvironmentKey& key) {
+  m.key = key;
+  // parameters never finalised (revision 0) are never found again
+  if (key.revision == 0) m.key.params = nullptr;
+  m.env = compute_step_environment(params, env, key);
+}
+
 }  // namespace
 
 const StepEnvironment& step_environment(const ShipParams& params, const EnvSample& env) {
@@ -140,12 +149,7 @@ const StepEnvironment& step_environment(const ShipParams& params, const EnvSampl
   thread_local std::array<StepEnvironmentMemo, std::size_t{1} << kStepEnvironmentMemoBits> memos;
   const StepEnvironmentKey key = step_environment_key(params, env);
   StepEnvironmentMemo& m = memos[memo_slot(key)];
-  if (!(m.key == key)) {
-    m.key = key;
-    // parameters never finalised (revision 0) are never found again
-    if (key.revision == 0) m.key.params = nullptr;
-    m.env = compute_step_environment(params, env, key);
-  }
+  if (!(m.key == key)) [[unlikely]] refill(m, params, env, key);
   set_current(m.env, env);
   return m.env;
 }
