@@ -4,9 +4,7 @@
 // Uses only the model's public interface, which both revisions must have; so it sets up its
 // cases itself rather than through lastmile-bench-sim's code, which BASE_REV may lack (the
 // full environment is the benchmark's).
-#include <array>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -15,6 +13,7 @@
 #include "lastmile/sim/integrators.hpp"
 #include "lastmile/sim/propulsion.hpp"
 #include "lastmile/tools/wave_forcing.hpp"
+#include "../src/bench_gusts.hpp"
 
 namespace {
 
@@ -81,15 +80,11 @@ extern "C" double lastmile_ab_run(const char* ships_dir, int index, double* chec
   controls.pitch_ratio_order = ship.propeller.design_pitch_ratio;
   controls.rudder_order_rad = deg_to_rad(c.rudder_deg);
   lastmile::tools::WaveForcing forcing(ship, waves);
-  // gusts of up to 3 m/s about the mean wind, from a table (no libm call in the timed loop)
-  std::array<double, 64> wind_mps{};
-  for (std::size_t i = 0; i < wind_mps.size(); ++i) {
-    const double gust_mps = c.gusts ? 3.0 * std::sin(0.37 * static_cast<double>(i)) : 0.0;
-    wind_mps[i] = env.wind_speed_mps + gust_mps;
-  }
+  const lastmile::tools::bench::GustTable wind_mps =
+      lastmile::tools::bench::gust_table(env.wind_speed_mps, c.gusts);
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < kSteps; ++k) {
-    env.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
+    env.wind_speed_mps = lastmile::tools::bench::wind_at(wind_mps, k);
     forcing.prepare(env, state, static_cast<double>(k) * c.dt_s);
     sim::step(ship, state, controls, env, c.dt_s, sim::Integrator::rk4);
   }

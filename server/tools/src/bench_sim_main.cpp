@@ -1,9 +1,7 @@
 // lastmile-bench-sim: throughput of the own-ship model and the wall time of a model-scale
 // turning trial, printed beside the targets of issue #2. A benchmark, never a test assertion.
 #include <algorithm>
-#include <array>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -18,6 +16,7 @@
 #include "lastmile/sim/propulsion.hpp"
 #include "lastmile/tools/trial_runner.hpp"
 #include "lastmile/tools/wave_forcing.hpp"
+#include "bench_gusts.hpp"
 
 namespace {
 
@@ -25,6 +24,9 @@ using Clock = std::chrono::steady_clock;
 using lastmile::core::deg_to_rad;
 namespace sim = lastmile::sim;
 namespace tools = lastmile::tools;
+using tools::bench::gust_table;
+using tools::bench::GustTable;
+using tools::bench::wind_at;
 
 constexpr double kTargetStepsPerSecond = 5.0e6;
 constexpr double kTargetTrial_ms = 4.0;
@@ -71,19 +73,6 @@ Spread over_placements(const Run& run) {
   return spread;
 }
 
-/// Wind speeds [m/s] a step loop takes in turn: `mean_mps`, or with gusts of up to 3 m/s about
-/// it (a session's weather gusts at every tick), from a table so that the timed loops call no
-/// libm function for them.
-using GustTable = std::array<double, 64>;
-GustTable gust_table(double mean_mps, bool gusts) {
-  GustTable wind_mps{};
-  for (std::size_t i = 0; i < wind_mps.size(); ++i) {
-    const double gust_mps = gusts ? 3.0 * std::sin(0.37 * static_cast<double>(i)) : 0.0;
-    wind_mps[i] = mean_mps + gust_mps;
-  }
-  return wind_mps;
-}
-
 /// Vessel-steps per second of step() (and the sea motion in waves), best and worst placement;
 /// `gusts`: the wind's speed new at every step.
 Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
@@ -104,7 +93,7 @@ Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
     const double dt_s = 0.05;
     const Clock::time_point start = Clock::now();
     for (long k = 0; k < kThroughputSteps; ++k) {
-      stage_env.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
+      stage_env.wind_speed_mps = wind_at(wind_mps, k);
       forcing.prepare(stage_env, state, static_cast<double>(k) * dt_s);
       sim::step(ship, state, controls, stage_env, dt_s, sim::Integrator::rk4);
     }
@@ -141,8 +130,8 @@ Spread pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& 
     long in_lanes = 0;
     const Clock::time_point start = Clock::now();
     for (long k = 0; k < pair_steps; ++k) {
-      env_0.wind_speed_mps = wind_mps[static_cast<std::size_t>(k) % wind_mps.size()];
-      env_1.wind_speed_mps = wind_mps[static_cast<std::size_t>(k + 17) % wind_mps.size()];
+      env_0.wind_speed_mps = wind_at(wind_mps, k);
+      env_1.wind_speed_mps = wind_at(wind_mps, k + 17);
       forcing_0.prepare(env_0, state[0], static_cast<double>(k) * dt_s);
       forcing_1.prepare(env_1, state[1], static_cast<double>(k) * dt_s);
       if (sim::step_pair(ship, state[0], controls[0], env_0, state[1], controls[1], env_1,
