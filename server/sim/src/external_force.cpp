@@ -79,8 +79,9 @@ struct StepEnvironmentKey {
 };
 
 StepEnvironmentKey step_environment_key(const ShipParams& params, const EnvSample& env) {
-  return {&params,         params.derived.revision,   env.wind_speed_mps != 0.0,
-          env.wind_from_rad, env.depth_m, env.water_density_kgpm3, env.air_density_kgpm3};
+  return {&params,       params.derived.revision,   env.wind_speed_mps != 0.0,
+          env.wind_from_rad, env.depth_m,          env.water_density_kgpm3,
+          env.air_density_kgpm3};
 }
 
 // the part of a step environment that its key determines
