@@ -17,6 +17,8 @@
 #include "lastmile/tools/trial_runner.hpp"
 #include "lastmile/tools/wave_forcing.hpp"
 #include "bench_gusts.hpp"
+// the model's force kernels, for the trial's floor (trial_floor_ms()): internal to lastmile_sim
+#include "model_detail.hpp"
 
 namespace {
 
@@ -172,6 +174,62 @@ Spread trial_times_ms(const sim::ShipParams& ship, double& sink) {
   return {1.0 / rates.best, 1.0 / rates.worst};
 }
 
+/// Wall time [ms] of the trial's floor: its 25,000 RK4 steps of the surge, sway and yaw alone,
+/// with the rudder at 35 deg throughout, by the force kernels that step() compiles into its
+/// stages (stage_forces(), motion_rates()). Every stage waits for the one before (its forces
+/// need the speed and drift that the last stage's accelerations give), and nothing else is
+/// done: no position, heading, actuators, heave, pitch and roll, or the trial's bookkeeping.
+/// So no RK4 run of the trial by these kernels can take less on this machine. The best of
+/// kTrialRepetitions runs, at the best and the worst placement.
+Spread trial_floor_ms(const sim::ShipParams& ship, double& sink) {
+  namespace detail = sim::detail;
+  const sim::EnvSample calm;
+  const double u0_mps = kKvlcc2ModelSpeed_mps;
+  const double n_rps = sim::self_propulsion_rps(ship, u0_mps, calm);
+  const double pitch_ratio = ship.propeller.design_pitch_ratio;
+  const double dt_s = 0.01;
+  const long steps = 25000;
+  const Spread rates = over_placements([&]() __attribute__((noinline)) {
+    // (copied: the memo behind the reference holds only until the next call on this thread)
+    const detail::StepEnvironment step_env = detail::step_environment(ship, calm);
+    const detail::RudderAngle rudder = detail::rudder_angle(ship, step_env.forces, deg_to_rad(35.0));
+    detail::NoFallback scalar;
+    // du/dt, dv/dt, dr/dt at u, v, r (the heading is left at north: no wind, no current)
+    const auto accelerations = [&](double u, double v, double r) __attribute__((always_inline)) {
+      const detail::BasicStageForces<double> f = detail::stage_forces(
+          ship, step_env, 0.0, u, v, r, n_rps, pitch_ratio, 1.0, 0.0, rudder.trig, scalar);
+      return detail::motion_rates(ship.derived, f.wrench, f.lift, rudder, u, v, r, 1.0, 0.0,
+                                  0.0, 0.0);
+    };
+    double best_ms = std::numeric_limits<double>::infinity();
+    double u = 0.0;
+    for (int rep = 0; rep < kTrialRepetitions; ++rep) {
+      u = u0_mps;
+      double v = 0.0;
+      double r = 0.0;
+      const Clock::time_point start = Clock::now();
+      for (long k = 0; k < steps; ++k) {
+        const auto k1 = accelerations(u, v, r);
+        const double h2 = 0.5 * dt_s;
+        const auto k2 =
+            accelerations(u + h2 * k1.u_mps2, v + h2 * k1.v_mps2, r + h2 * k1.r_radps2);
+        const auto k3 =
+            accelerations(u + h2 * k2.u_mps2, v + h2 * k2.v_mps2, r + h2 * k2.r_radps2);
+        const auto k4 =
+            accelerations(u + dt_s * k3.u_mps2, v + dt_s * k3.v_mps2, r + dt_s * k3.r_radps2);
+        const double w = dt_s / 6.0;
+        u += w * (k1.u_mps2 + 2.0 * (k2.u_mps2 + k3.u_mps2) + k4.u_mps2);
+        v += w * (k1.v_mps2 + 2.0 * (k2.v_mps2 + k3.v_mps2) + k4.v_mps2);
+        r += w * (k1.r_radps2 + 2.0 * (k2.r_radps2 + k3.r_radps2) + k4.r_radps2);
+      }
+      best_ms = std::min(best_ms, 1e3 * seconds_since(start));
+      sink += u + v + r;
+    }
+    return 1.0 / best_ms;
+  });
+  return {1.0 / rates.best, 1.0 / rates.worst};
+}
+
 /// The 1, 5 and 15 minute load averages from /proc/loadavg, or a note where they cannot be
 /// read (the figures mean little on a loaded machine, so they are printed beside them).
 std::string load_average() {
@@ -258,6 +316,11 @@ int main(int argc, char** argv) {
                 kvlcc2.name.c_str());
     std::printf("  %.3f ms (%.3f), best of %d runs at each placement   (target <= %.0f ms)\n",
                 t.best, t.worst, kTrialRepetitions, kTargetTrial_ms);
+    const Spread floor = trial_floor_ms(kvlcc2, sink);
+    std::printf("  its floor: the same 25000 RK4 steps of surge, sway and yaw alone, by the same "
+                "force kernels, nothing else done:\n  %.3f ms (%.3f)   (no RK4 run of the trial "
+                "by these kernels takes less on this machine)\n",
+                floor.best, floor.worst);
     std::printf("load average after: %s (2 cores are shared: take the best of several runs)\n",
                 load_average().c_str());
     std::printf("(checksum %.6g)\n", sink);
