@@ -10,6 +10,18 @@
 #include "model_detail.hpp"
 #include "seakeeping_kernels.hpp"
 
+// step() is compiled twice on x86-64, for AVX2 and for the x86-64 baseline (SSE2), and the one
+// the processor can run is chosen as the program loads (GCC's target_clones, an ifunc). AVX2
+// without FMA: the same IEEE operations in the same order, so the same bits on every machine (a
+// forked session replays its command log on whichever runs it; FMA would round differently).
+// What AVX2 saves is the register copies of SSE2's two-operand instructions: steps of the KCS
+// 5 to 9 % faster. Not step_pair(): its lanes were slower so in waves (see server/tools/README.md).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LASTMILE_SIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define LASTMILE_SIM_CLONES
+#endif
+
 namespace lastmile::sim {
 
 namespace {
@@ -219,6 +231,7 @@ void advance_actuators(const ShipParams& params, ShipState& state, const ShipCon
   }
 }
 
+LASTMILE_SIM_CLONES
 void step(const ShipParams& params, ShipState& state, const ShipControls& controls,
           const EnvSample& env, double dt_s, Integrator integrator) {
   ShipState end = state;

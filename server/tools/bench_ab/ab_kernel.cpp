@@ -32,16 +32,22 @@ struct AbCase {
   double dt_s;
   bool full_environment;  // wind, current, shallow water and a regular wave
   bool gusts;             // the wind's speed new at every step (as in a session's weather)
+  bool pair;              // two such ships by step_pair(), the rudder to either side (as many
+                          // vessel-steps: half as many pair steps)
 };
 
 constexpr AbCase kCases[] = {
     {"KVLCC2 model, 35 deg, dt 0.01 s (the trial's steps)", "kvlcc2_model.json", 1.179, 35.0,
-     0.01, false, false},
-    {"KCS 18 kn, 20 deg, calm deep water", "kcs.json", 9.26, 20.0, 0.05, false, false},
+     0.01, false, false, false},
+    {"KCS 18 kn, 20 deg, calm deep water", "kcs.json", 9.26, 20.0, 0.05, false, false, false},
     {"KCS 18 kn, 20 deg, wind, current, h/T 1.5, regular wave", "kcs.json", 9.26, 20.0, 0.05,
-     true, false},
+     true, false, false},
     {"KCS 18 kn, 20 deg, the same in gusts (wind speed new every step)", "kcs.json", 9.26, 20.0,
-     0.05, true, true},
+     0.05, true, true, false},
+    {"two KCS by step_pair(), 18 kn, 20 deg each way, calm deep water", "kcs.json", 9.26, 20.0,
+     0.05, false, false, true},
+    {"two KCS by step_pair(), 18 kn, 20 deg each way, wind, current, h/T 1.5, regular wave",
+     "kcs.json", 9.26, 20.0, 0.05, true, false, true},
 };
 
 }  // namespace
@@ -71,24 +77,36 @@ extern "C" double lastmile_ab_run(const char* ships_dir, int index, double* chec
     env.depth_m = 1.5 * ship.draft_m;
     waves = sim::regular_wave(1.5, 9.0, deg_to_rad(30.0));
   }
-  sim::ShipState state;
-  state.u_mps = c.speed_mps;
-  state.n_rps = sim::self_propulsion_rps(ship, c.speed_mps, env);
-  state.pitch_ratio = ship.propeller.design_pitch_ratio;
-  sim::ShipControls controls;
-  controls.rps_order = state.n_rps;
-  controls.pitch_ratio_order = ship.propeller.design_pitch_ratio;
-  controls.rudder_order_rad = deg_to_rad(c.rudder_deg);
-  lastmile::tools::WaveForcing forcing(ship, waves);
+  const int ships = c.pair ? 2 : 1;
+  sim::ShipState state[2];
+  sim::ShipControls controls[2];
+  for (int i = 0; i < ships; ++i) {
+    state[i].u_mps = c.speed_mps;
+    state[i].n_rps = sim::self_propulsion_rps(ship, c.speed_mps, env);
+    state[i].pitch_ratio = ship.propeller.design_pitch_ratio;
+    controls[i].rps_order = state[i].n_rps;
+    controls[i].pitch_ratio_order = ship.propeller.design_pitch_ratio;
+    controls[i].rudder_order_rad = deg_to_rad(i == 0 ? c.rudder_deg : -c.rudder_deg);
+  }
+  lastmile::tools::WaveForcing forcing[2] = {{ship, waves}, {ship, waves}};
+  sim::EnvSample envs[2] = {env, env};
   const lastmile::tools::bench::GustTable wind_mps =
       lastmile::tools::bench::gust_table(env.wind_speed_mps, c.gusts);
+  const long steps = kSteps / ships;
   const auto start = std::chrono::steady_clock::now();
-  for (long k = 0; k < kSteps; ++k) {
-    env.wind_speed_mps = lastmile::tools::bench::wind_at(wind_mps, k);
-    forcing.prepare(env, state, static_cast<double>(k) * c.dt_s);
-    sim::step(ship, state, controls, env, c.dt_s, sim::Integrator::rk4);
+  for (long k = 0; k < steps; ++k) {
+    for (int i = 0; i < ships; ++i) {
+      envs[i].wind_speed_mps = lastmile::tools::bench::wind_at(wind_mps, k + 17 * i);
+      forcing[i].prepare(envs[i], state[i], static_cast<double>(k) * c.dt_s);
+    }
+    if (c.pair) {
+      sim::step_pair(ship, state[0], controls[0], envs[0], state[1], controls[1], envs[1],
+                     c.dt_s);
+    } else {
+      sim::step(ship, state[0], controls[0], envs[0], c.dt_s, sim::Integrator::rk4);
+    }
   }
   const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-  *checksum += state.north_m;
+  *checksum += state[0].north_m + state[1].north_m;
   return took.count();
 }
