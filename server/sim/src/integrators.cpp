@@ -15,7 +15,8 @@
 // without FMA: the same IEEE operations in the same order, so the same bits on every machine (a
 // forked session replays its command log on whichever runs it; FMA would round differently).
 // What AVX2 saves is the register copies of SSE2's two-operand instructions: steps of the KCS
-// 5 to 9 % faster. Not step_pair(): its lanes were slower so in waves (see server/tools/README.md).
+// 5 to 9 % faster. Not step_pair(): with 15 % fewer instructions its lanes still ran slower so
+// in waves in four builds of five (server/tools/README.md: where the code lies counts as much).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define LASTMILE_SIM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
