@@ -14,9 +14,9 @@
 // the processor can run is chosen as the program loads (GCC's target_clones, an ifunc). AVX2
 // without FMA: the same IEEE operations in the same order, so the same bits on every machine (a
 // forked session replays its command log on whichever runs it; FMA would round differently).
-// What AVX2 saves is the register copies of SSE2's two-operand instructions: steps of the KCS
-// 5 to 9 % faster. Not step_pair(): with 15 % fewer instructions its lanes still ran slower so
-// in waves in four builds of five (server/tools/README.md: where the code lies counts as much).
+// What AVX2 saves is the register copies of SSE2's two-operand instructions: 14 % fewer in a
+// step, and steps of the KCS 2 to 6 % faster. Not step_pair(): with 15 % fewer, its lanes ran
+// slower so in waves in four builds of five (server/tools/README.md: where code lies counts).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define LASTMILE_SIM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
