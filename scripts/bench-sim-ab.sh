@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # bench-sim-ab.sh [BASE_REV] [RUNS]: times the ship model of the working tree against that of
 # BASE_REV (default HEAD) in one process, run by run in turn (server/tools/bench_ab). Each build
-# is compiled as the release build compiles the model (-O2, -fno-math-errno) into its own shared
-# object; NEW_FLAGS adds compiler flags to the working tree's (NEW_FLAGS=-march=x86-64-v3 with
-# BASE_REV HEAD times a flag alone). Prints, per case, the best and median times and the median
+# is compiled as the release build compiles the model (-O2, -fno-math-errno, -ffp-contract=off)
+# into its own shared object; NEW_FLAGS adds compiler flags to the working tree's
+# (NEW_FLAGS=-march=x86-64-v3 with BASE_REV HEAD times a flag alone; add -ffp-contract=fast to
+# let it fuse multiply-adds). Prints, per case, the best and median times and the median
 # ratio new / base.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,7 +19,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base"
 git -C "$here" archive "$base_rev" server/core server/sim server/shipfile server/tools/src \
   server/tools/include | tar -x -C "$work/base"
-flags=(-O2 -g -DNDEBUG -std=c++20 -fno-math-errno -fPIC -shared -Wl,-Bsymbolic -w)
+flags=(-O2 -g -DNDEBUG -std=c++20 -fno-math-errno -ffp-contract=off -fPIC -shared -Wl,-Bsymbolic -w)
 build_object() {  # build_object TREE OUT [FLAGS...]: the kernel with TREE's model
   local tree=$1 out=$2
   shift 2

@@ -21,5 +21,7 @@ lastmile_add_library(lastmile_sim
   HEADERS ${_sim_headers}
   DEPS lastmile_core Eigen3::Eigen)
 # sqrt, exp and asin need not set errno in the model (it is never read): sqrt becomes one
-# instruction. Values are unchanged and the code stays portable.
-target_compile_options(lastmile_sim PRIVATE -fno-math-errno)
+# instruction. Values are unchanged and the code stays portable. No multiply-add is ever fused
+# (GCC fuses them in C++ wherever the target has FMA): step()'s AVX2 clone and the baseline then
+# do the same roundings, and give the same bits (integrators.cpp).
+target_compile_options(lastmile_sim PRIVATE -fno-math-errno -ffp-contract=off)

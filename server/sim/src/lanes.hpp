@@ -2,12 +2,12 @@
 /// \file lanes.hpp
 /// Internal: two doubles side by side (one SSE2 register on x86-64), so that one copy of the
 /// model's stage arithmetic steps two ships at once (step_pair()). Every operation is the
-/// IEEE operation of double on each lane, in the order the source gives: a lane's result is
-/// the same, bit for bit, as the scalar code's (the build contracts no multiply-adds: ISO C++
-/// mode). The helpers below (select(), sqrt_of(), ...) have double overloads too, so that the
-/// force kernels are written once for both, and a kernel's rare branches (rest, astern, calm
-/// air) are taken in place by the scalar code and only noted by the lanes (LaneFallback), whose
-/// caller then steps both ships with the scalar code instead.
+/// IEEE operation of double on each lane, in the order the source gives: a lane's result is the
+/// same, bit for bit, as the scalar code's (the library fuses no multiply-adds:
+/// -ffp-contract=off). The helpers below (select(), sqrt_of(), ...) have double overloads too,
+/// so that the force kernels are written once for both, and a kernel's rare branches (rest,
+/// astern, calm air) are taken in place by the scalar code and only noted by the lanes
+/// (LaneFallback), whose caller then steps both ships with the scalar code instead.
 
 #include <algorithm>
 #include <bit>
