@@ -232,9 +232,12 @@ void advance_actuators(const ShipParams& params, ShipState& state, const ShipCon
   }
 }
 
-LASTMILE_SIM_CLONES
-void step(const ShipParams& params, ShipState& state, const ShipControls& controls,
-          const EnvSample& env, double dt_s, Integrator integrator) {
+namespace {
+
+// step()'s work, compiled into each of its clones and into detail::step_baseline()
+[[gnu::always_inline]]
+inline void step_body(const ShipParams& params, ShipState& state, const ShipControls& controls,
+                      const EnvSample& env, double dt_s, Integrator integrator) {
   ShipState end = state;
   advance_actuators(params, end, controls, dt_s);
   // the anchor state (let go / weighed) applies from the start of the step
@@ -315,6 +318,23 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
   interpolate_actuators(state, start, end, 1.0);
   state.psi_rad = core::wrap_two_pi(state.psi_rad);
 }
+
+}  // namespace
+
+LASTMILE_SIM_CLONES
+void step(const ShipParams& params, ShipState& state, const ShipControls& controls,
+          const EnvSample& env, double dt_s, Integrator integrator) {
+  step_body(params, state, controls, env, dt_s, integrator);
+}
+
+namespace detail {
+
+void step_baseline(const ShipParams& params, ShipState& state, const ShipControls& controls,
+                   const EnvSample& env, double dt_s, Integrator integrator) {
+  step_body(params, state, controls, env, dt_s, integrator);
+}
+
+}  // namespace detail
 
 namespace {
 

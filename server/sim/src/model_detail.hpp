@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "force_kernels.hpp"
+#include "lastmile/sim/integrators.hpp"
 #include "lastmile/sim/ship_model.hpp"
 #include "lastmile/sim/ship_params.hpp"
 #include "lastmile/sim/seakeeping.hpp"
@@ -320,5 +321,11 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
   if (seakeeping) dot.seakeeping = seakeeping_rates(waves, state, env.time_s, wave_phases);
   return dot;
 }
+
+/// step() as compiled for the x86-64 baseline (SSE2), whatever the processor: the code that
+/// step() runs where there is no AVX2 (integrators.cpp), for the tests that check that both give
+/// the same bits.
+void step_baseline(const ShipParams& params, ShipState& state, const ShipControls& controls,
+                   const EnvSample& env, double dt_s, Integrator integrator);
 
 }  // namespace lastmile::sim::detail

@@ -1,4 +1,5 @@
-// step_pair(): two ships in the lanes of a vector register give the same bits as two step()s.
+// step_pair(): two ships in the lanes of a vector register give the same bits as two step()s;
+// and step()'s AVX2 code gives the bits of its x86-64 baseline code.
 
 #include <doctest/doctest.h>
 
@@ -13,6 +14,7 @@
 #include "lastmile/sim/seakeeping.hpp"
 #include "lastmile/sim/waves.hpp"
 #include "manoeuvres.hpp"
+#include "model_detail.hpp"
 
 namespace lastmile::sim::testing {
 
@@ -279,6 +281,68 @@ TEST_CASE("ships in gusts, a changing current and changing depths step as if the
   }
   // calm air on one ship sends the pair to step() (see lanes.hpp); the rest runs in the lanes
   CHECK(lanes > 500);
+}
+
+TEST_CASE("step runs its AVX2 code with the bits of the x86-64 baseline code, in every case") {
+  // step() is compiled for AVX2 and for the baseline, and the processor's code is picked as the
+  // program loads; detail::step_baseline() is the baseline code on any processor. Where the
+  // processor has no AVX2 both are the baseline, and this holds trivially.
+  const std::string code = __builtin_cpu_supports("avx2") ? "AVX2" : "baseline";
+  MESSAGE("step() runs the " << code << " code on this processor");
+  // runs `steps` steps of `lane` by step() and by step_baseline(), comparing all bits after
+  // every step; `change` may change the orders or surroundings before a step. Returns the
+  // number of steps that ended in the same bits, up to the first that did not.
+  const auto run_both = [](const ShipParams& ship, const Lane& lane, int steps, double dt_s,
+                           Integrator integrator, void (*change)(int, Lane&)) {
+    Lane picked = lane;
+    Lane baseline = lane;
+    for (int i = 0; i < steps; ++i) {
+      if (change != nullptr) {
+        change(i, picked);
+        change(i, baseline);
+      }
+      step(ship, picked.state, picked.controls, picked.env, dt_s, integrator);
+      detail::step_baseline(ship, baseline.state, baseline.controls, baseline.env, dt_s,
+                            integrator);
+      const std::string diff = first_difference(picked.state, baseline.state);
+      if (!diff.empty()) {
+        FAIL_CHECK("step " << i << " differs in '" << diff << "'");
+        return i;
+      }
+      picked.env.time_s += dt_s;
+      baseline.env.time_s += dt_s;
+    }
+    return steps;
+  };
+  const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
+  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
+                           "pilot_boat.json"}) {
+    const std::string ship_file = file;
+    CAPTURE(ship_file);
+    const ShipParams ship = load_ship(file);
+    const double speed_mps = ship_file == "kvlcc2_model.json" ? 1.179 : 5.0;
+    const SeakeepingExcitation excitation =
+        seakeeping_excitation(ship.seakeeping, sea, speed_mps, 0.0);
+    for (const Integrator integrator : {Integrator::rk4, Integrator::heun, Integrator::euler}) {
+      CAPTURE(static_cast<int>(integrator));
+      // a zigzag of the rudder in wind, current and shallow water, in an irregular sea
+      Lane zigzag = turning(ship, speed_mps, 20.0, windy_shallow(ship, 25.0, 60.0, 1.5));
+      zigzag.env.wave_excitation = &excitation;
+      CHECK(run_both(ship, zigzag, 800, 0.05, integrator, [](int i, Lane& lane) {
+              if (i % 200 == 100) lane.controls.rudder_order_rad = -lane.controls.rudder_order_rad;
+            }) == 800);
+      // a crash stop, the anchor let go, a tug's push and the thrusters, in calm deep water
+      Lane manoeuvres = turning(ship, speed_mps, 0.0, calm_water(ship));
+      CHECK(run_both(ship, manoeuvres, 1200, 0.05, integrator, [](int i, Lane& lane) {
+              if (i == 0) lane.controls.rps_order = -lane.controls.rps_order;
+              lane.controls.anchor_down = i >= 400 && i < 700;
+              lane.controls.point_force_count = i >= 700 && i < 900 ? 1 : 0;
+              lane.controls.point_forces[0] = {-20.0, 4.0, 0.0, -5e4};
+              lane.controls.bow_thruster_order = i >= 900 ? 1.0 : 0.0;
+              lane.controls.stern_thruster_order = i >= 1000 ? -1.0 : 0.0;
+            }) == 1200);
+    }
+  }
 }
 
 }  // namespace lastmile::sim::testing
