@@ -25,8 +25,10 @@ lastmile_add_executable(lastmile-trials SOURCES src/trials_main.cpp DEPS lastmil
 lastmile_add_executable(lastmile-bench-sim SOURCES src/bench_sim_main.cpp
   DEPS lastmile_trials lastmile_sim lastmile_shipfile)
 target_compile_definitions(lastmile-bench-sim PRIVATE LASTMILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# the trial's floor times the model's force kernels themselves, which are internal to lastmile_sim
+# the trial's floor times the model's force kernels themselves, which are internal to lastmile_sim,
+# compiled as lastmile_sim compiles them (its x86-64 baseline code)
 target_include_directories(lastmile-bench-sim PRIVATE ${PROJECT_SOURCE_DIR}/server/sim/src)
+target_compile_options(lastmile-bench-sim PRIVATE -fno-math-errno -ffp-contract=off)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario/CMakeLists.txt)
   add_subdirectory(run_scenario)

@@ -192,7 +192,8 @@ Spread trial_floor_ms(const sim::ShipParams& ship, double& sink) {
   const Spread rates = over_placements([&]() __attribute__((noinline)) {
     // (copied: the memo behind the reference holds only until the next call on this thread)
     const detail::StepEnvironment step_env = detail::step_environment(ship, calm);
-    const detail::RudderAngle rudder = detail::rudder_angle(ship, step_env.forces, deg_to_rad(35.0));
+    const detail::RudderAngle rudder =
+        detail::rudder_angle(ship, step_env.forces, deg_to_rad(35.0));
     detail::NoFallback scalar;
     // du/dt, dv/dt, dr/dt at u, v, r (the heading is left at north: no wind, no current)
     const auto accelerations = [&](double u, double v, double r) __attribute__((always_inline)) {
