@@ -17,7 +17,9 @@
 // What AVX2 saves is the register copies of SSE2's two-operand instructions: 14 % fewer in a
 // step, and steps of the KCS 2 to 6 % faster. Not step_pair(): with 15 % fewer, its lanes ran
 // slower so in waves in four builds of five (server/tools/README.md: where code lies counts).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// Not under ThreadSanitizer: with GCC 12 a program whose ifunc resolver is built with
+// -fsanitize=thread dies before main (the resolver runs before the TSan runtime is set up).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define LASTMILE_SIM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define LASTMILE_SIM_CLONES
