@@ -39,6 +39,11 @@ constexpr int kPlacements = 16;
 constexpr std::size_t kPlacementStep_B = 256;
 /// The MMG standard paper's KVLCC2 model test speed [m/s] (Yasukawa & Yoshimura 2015, 1.179).
 constexpr double kKvlcc2ModelSpeed_mps = 1.179;
+/// The timed trial: its rudder [deg], step [s] and length [s] (the floor runs the same steps).
+constexpr double kTrialRudder_deg = 35.0;
+constexpr double kTrialDt_s = 0.01;
+constexpr double kTrialDuration_s = 250.0;
+constexpr long kTrialSteps = static_cast<long>(kTrialDuration_s / kTrialDt_s + 0.5);
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -155,11 +160,11 @@ Spread trial_times_ms(const sim::ShipParams& ship, double& sink) {
   c.approach_speed_mps = kKvlcc2ModelSpeed_mps;
   c.approach_rps = sim::self_propulsion_rps(ship, c.approach_speed_mps, c.env);
   c.rudder_rate_radps = ship.rudder.rate_radps;
-  c.dt_s = 0.01;
+  c.dt_s = kTrialDt_s;
   c.output_dt_s = 0.1;
-  c.duration_s = 250.0;
+  c.duration_s = kTrialDuration_s;
   tools::ManoeuvreSpec turn;
-  turn.rudder_rad = deg_to_rad(35.0);
+  turn.rudder_rad = deg_to_rad(kTrialRudder_deg);
   // as rates (1 / ms), so that over_placements() picks the fastest
   const Spread rates = over_placements([&]() __attribute__((noinline)) {
     double best_ms = std::numeric_limits<double>::infinity();
@@ -187,13 +192,13 @@ Spread trial_floor_ms(const sim::ShipParams& ship, double& sink) {
   const double u0_mps = kKvlcc2ModelSpeed_mps;
   const double n_rps = sim::self_propulsion_rps(ship, u0_mps, calm);
   const double pitch_ratio = ship.propeller.design_pitch_ratio;
-  const double dt_s = 0.01;
-  const long steps = 25000;
+  const double dt_s = kTrialDt_s;
+  const long steps = kTrialSteps;
   const Spread rates = over_placements([&]() __attribute__((noinline)) {
     // (copied: the memo behind the reference holds only until the next call on this thread)
     const detail::StepEnvironment step_env = detail::step_environment(ship, calm);
     const detail::RudderAngle rudder =
-        detail::rudder_angle(ship, step_env.forces, deg_to_rad(35.0));
+        detail::rudder_angle(ship, step_env.forces, deg_to_rad(kTrialRudder_deg));
     detail::NoFallback scalar;
     // du/dt, dv/dt, dr/dt at u, v, r (the heading is left at north: no wind, no current)
     const auto accelerations = [&](double u, double v, double r) __attribute__((always_inline)) {
@@ -203,9 +208,8 @@ Spread trial_floor_ms(const sim::ShipParams& ship, double& sink) {
                                   0.0, 0.0);
     };
     double best_ms = std::numeric_limits<double>::infinity();
-    double u = 0.0;
     for (int rep = 0; rep < kTrialRepetitions; ++rep) {
-      u = u0_mps;
+      double u = u0_mps;
       double v = 0.0;
       double r = 0.0;
       const Clock::time_point start = Clock::now();
@@ -313,15 +317,16 @@ int main(int argc, char** argv) {
         pair_calm_rate.best, pair_calm_rate.worst, kTargetStepsPerSecond, 100.0 * lanes,
         pair_calm_rate.best / calm_rate.best);
     const Spread t = trial_times_ms(kvlcc2, sink);
-    std::printf("%s turning trial, 35 deg rudder, 250 s at dt 0.01 s (25000 RK4 steps):\n",
-                kvlcc2.name.c_str());
+    std::printf("%s turning trial, %.0f deg rudder, %.0f s at dt %.2f s (%ld RK4 steps):\n",
+                kvlcc2.name.c_str(), kTrialRudder_deg, kTrialDuration_s, kTrialDt_s,
+                kTrialSteps);
     std::printf("  %.3f ms (%.3f), best of %d runs at each placement   (target <= %.0f ms)\n",
                 t.best, t.worst, kTrialRepetitions, kTargetTrial_ms);
     const Spread floor = trial_floor_ms(kvlcc2, sink);
-    std::printf("  its floor: the same 25000 RK4 steps of surge, sway and yaw alone, by the same "
+    std::printf("  its floor: the same %ld RK4 steps of surge, sway and yaw alone, by the same "
                 "force kernels, nothing else done:\n  %.3f ms (%.3f)   (no RK4 run of the trial "
                 "by these kernels takes less on this machine)\n",
-                floor.best, floor.worst);
+                kTrialSteps, floor.best, floor.worst);
     std::printf("load average after: %s (2 cores are shared: take the best of several runs)\n",
                 load_average().c_str());
     std::printf("(checksum %.6g)\n", sink);
