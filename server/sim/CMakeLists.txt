@@ -25,3 +25,9 @@ lastmile_add_library(lastmile_sim
 # (GCC fuses them in C++ wherever the target has FMA): step()'s AVX2 clone and the baseline then
 # do the same roundings, and give the same bits (integrators.cpp).
 target_compile_options(lastmile_sim PRIVATE -fno-math-errno -ffp-contract=off)
+# step_four()'s four lanes (lanes.hpp) pass by value between kernels that are all inlined into
+# one function; GCC's note that passing 32-byte vectors changed ABI in GCC 4.6 concerns calls
+# between separately compiled code, which these never are (and GCC, not the pragma, decides it).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(lastmile_sim PRIVATE -Wno-psabi)
+endif()

@@ -41,8 +41,14 @@ inline SinCos sin_cos(double x) {
 
 /// Largest |x| [rad] for which sin_cos() uses the short series (error below 1e-12 there).
 inline constexpr double kShortSeriesLimit_rad = 0.8;
-/// Largest |h| [rad] for which rotate() uses its short series (error below 1e-15 there).
-inline constexpr double kIncrementLimit_rad = 0.05;
+/// Largest |h| [rad] for which rotate() uses its short series: the first terms it leaves out,
+/// h^11 / 11! and h^12 / 12!, are below 6e-16 there (kIncrementMaxError). A wave component's
+/// phase moves by its encounter frequency times half a step at each stage: up to 0.2 rad the
+/// lanes keep it in the series, with no sine and cosine of their own for each lane.
+inline constexpr double kIncrementLimit_rad = 0.2;
+/// Largest difference between sin_cos_increment() and std::sin, std::cos for |h| up to
+/// kIncrementLimit_rad (checked in the tests).
+inline constexpr double kIncrementMaxError = 1e-15;
 
 /// sin and cos of x [rad], the short series to x^13 / x^14 when |x| <= kShortSeriesLimit_rad
 /// (the usual rudder angles), sin_cos() otherwise.
@@ -84,19 +90,22 @@ inline SinCos rotate(const SinCos& a, double h) {
   return add_angle(a, sin_cos(h));
 }
 /// rotate() on each lane.
+template <std::size_t N>
 [[gnu::always_inline]]
-inline BasicSinCos<Lanes2> rotate(const BasicSinCos<Lanes2>& a, Lanes2 h) {
-  BasicSinCos<Lanes2> d = sin_cos_increment(h);
-  const Mask2 large = abs_of(h) > kIncrementLimit_rad;
+inline BasicSinCos<Lanes<N>> rotate(const BasicSinCos<Lanes<N>>& a, Lanes<N> h) {
+  BasicSinCos<Lanes<N>> d = sin_cos_increment(h);
+  const Mask<N> large = abs_of(h) > kIncrementLimit_rad;
   if (any(large)) {
-    // an increment beyond the short series on either lane: sin_cos() there
-    const SinCos d0 = sin_cos(h[0]);
-    const SinCos d1 = sin_cos(h[1]);
-    d.sin = select(large, Lanes2(d0.sin, d1.sin), d.sin);
-    d.cos = select(large, Lanes2(d0.cos, d1.cos), d.cos);
+    // an increment beyond the short series on some lane: sin_cos() there
+    for (std::size_t lane = 0; lane < N; ++lane) {
+      if (!large.bits[lane]) continue;
+      const SinCos dl = sin_cos(h[lane]);
+      d.sin.raw[lane] = dl.sin;
+      d.cos.raw[lane] = dl.cos;
+    }
   }
-  const BasicSinCos<Lanes2> turned = add_angle(a, d);
-  const Mask2 still = h == 0.0;
+  const BasicSinCos<Lanes<N>> turned = add_angle(a, d);
+  const Mask<N> still = h == 0.0;
   return {select(still, a.sin, turned.sin), select(still, a.cos, turned.cos)};
 }
 
@@ -153,11 +162,15 @@ inline double fast_asin_with_square(double x, double t) {
   return asin_polynomial(x, t);
 }
 /// fast_asin_with_square() on each lane.
-[[gnu::always_inline]] inline Lanes2 fast_asin_with_square(Lanes2 x, Lanes2 t) {
-  const Lanes2 p = asin_polynomial(x, t);
-  const Mask2 beyond = !(t <= kAsinPolynomialLimit * kAsinPolynomialLimit);
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> fast_asin_with_square(Lanes<N> x, Lanes<N> t) {
+  Lanes<N> p = asin_polynomial(x, t);
+  const Mask<N> beyond = !(t <= kAsinPolynomialLimit * kAsinPolynomialLimit);
   if (!any(beyond)) return p;
-  return select(beyond, Lanes2(std::asin(x[0]), std::asin(x[1])), p);
+  for (std::size_t lane = 0; lane < N; ++lane) {
+    if (beyond.bits[lane]) p.raw[lane] = std::asin(x[lane]);
+  }
+  return p;
 }
 
 /// asin(x) for x in [-1, 1]: fast_asin_with_square(x, x^2). Odd in x exactly.
@@ -253,11 +266,15 @@ inline double fast_exp_minus(double z) {
   return exp_minus_polynomial(z);
 }
 /// fast_exp_minus() on each lane.
-[[gnu::always_inline]] inline Lanes2 fast_exp_minus(Lanes2 z) {
-  const Lanes2 p = exp_minus_polynomial(z);
-  const Mask2 beyond = !(z <= kExpMinusPolynomialLimit);
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> fast_exp_minus(Lanes<N> z) {
+  Lanes<N> p = exp_minus_polynomial(z);
+  const Mask<N> beyond = !(z <= kExpMinusPolynomialLimit);
   if (!any(beyond)) return p;
-  return select(beyond, Lanes2(fast_exp(-z[0]), fast_exp(-z[1])), p);
+  for (std::size_t lane = 0; lane < N; ++lane) {
+    if (beyond.bits[lane]) p.raw[lane] = fast_exp(-z[lane]);
+  }
+  return p;
 }
 
 }  // namespace lastmile::sim::detail

@@ -9,8 +9,10 @@
 /// into ForceConstants once per step; the stages only do the state-dependent arithmetic.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include "fast_math.hpp"
 #include "lastmile/sim/ship_model.hpp"
@@ -18,18 +20,41 @@
 
 namespace lastmile::sim::detail {
 
-/// A wrench on each lane (see Lanes2).
+/// A wrench on each lane (see lanes.hpp).
+template <class T>
 struct LaneWrench {
-  Lanes2 X_N = 0.0;
-  Lanes2 Y_N = 0.0;
-  Lanes2 N_Nm = 0.0;
+  T X_N = 0.0;
+  T Y_N = 0.0;
+  T N_Nm = 0.0;
 };
-[[gnu::always_inline]] inline LaneWrench operator+(const LaneWrench& a, const LaneWrench& b) {
+template <class T>
+[[gnu::always_inline]] inline LaneWrench<T> operator+(const LaneWrench<T>& a,
+                                                      const LaneWrench<T>& b) {
   return {a.X_N + b.X_N, a.Y_N + b.Y_N, a.N_Nm + b.N_Nm};
 }
-/// The wrench type of the kernels for double (Wrench) and for Lanes2 (LaneWrench).
+/// The wrench type of the kernels for double (Wrench) and for the lanes (LaneWrench).
 template <class T>
-using WrenchOf = std::conditional_t<kLanes<T>, LaneWrench, Wrench>;
+using WrenchOf = std::conditional_t<kLanes<T>, LaneWrench<T>, Wrench>;
+
+/// The lanes of field `field` of N ships' `S`s, ship i in lane i.
+template <class S, std::size_t N, std::size_t... I>
+[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
+                                              double S::*field, std::index_sequence<I...>) {
+  return Lanes<N>(ships[I]->*field...);
+}
+template <std::size_t N, class S>
+[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
+                                              double S::*field) {
+  return gather(ships, field, std::make_index_sequence<N>());
+}
+
+/// The members `member` of N ships' `S`s, for gather() of their fields.
+template <std::size_t N, class S, class M>
+[[gnu::always_inline]] inline std::array<const M*, N> members(const std::array<const S*, N>& ships, M S::*member) {
+  std::array<const M*, N> out;
+  for (std::size_t lane = 0; lane < N; ++lane) out[lane] = &(ships[lane]->*member);
+  return out;
+}
 
 /// Below this speed [m/s] the drift angle and r' are taken as zero.
 inline constexpr double kInflowRestSpeed_mps = 1e-9;
@@ -65,24 +90,25 @@ struct BasicForceConstants {
 };
 using ForceConstants = BasicForceConstants<double>;
 
-/// Two ships' HullCoefficients, one per lane.
-inline BasicHullCoefficients<Lanes2> zip(const HullCoefficients& a, const HullCoefficients& b) {
-  return {{a.R0, b.R0},     {a.Xvv, b.Xvv},   {a.Xvr, b.Xvr},   {a.Xrr, b.Xrr},
-          {a.Xvvvv, b.Xvvvv}, {a.Yv, b.Yv},   {a.Yr, b.Yr},     {a.Yvvv, b.Yvvv},
-          {a.Yvvr, b.Yvvr}, {a.Yvrr, b.Yvrr}, {a.Yrrr, b.Yrrr}, {a.Nv, b.Nv},
-          {a.Nr, b.Nr},     {a.Nvvv, b.Nvvv}, {a.Nvvr, b.Nvvr}, {a.Nvrr, b.Nvrr},
-          {a.Nrrr, b.Nrrr}};
+/// N ships' HullCoefficients, ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]] inline BasicHullCoefficients<Lanes<N>> zip(const std::array<const HullCoefficients*, N>& s) {
+  using H = HullCoefficients;
+  return {gather(s, &H::R0),   gather(s, &H::Xvv),  gather(s, &H::Xvr),  gather(s, &H::Xrr),
+          gather(s, &H::Xvvvv), gather(s, &H::Yv),  gather(s, &H::Yr),   gather(s, &H::Yvvv),
+          gather(s, &H::Yvvr), gather(s, &H::Yvrr), gather(s, &H::Yrrr), gather(s, &H::Nv),
+          gather(s, &H::Nr),   gather(s, &H::Nvvv), gather(s, &H::Nvvr), gather(s, &H::Nvrr),
+          gather(s, &H::Nrrr)};
 }
 
-/// Two ships' ForceConstants, one per lane.
-inline BasicForceConstants<Lanes2> zip(const ForceConstants& a, const ForceConstants& b) {
-  return {zip(a.hull, b.hull),
-          {a.rho_D2_kgpm, b.rho_D2_kgpm},
-          {a.wash_per_N_m2ps2, b.wash_per_N_m2ps2},
-          {a.wash_per_load, b.wash_per_load},
-          {a.rudder_X_kgpm, b.rudder_X_kgpm},
-          {a.rudder_Y_kgpm, b.rudder_Y_kgpm},
-          {a.rudder_N_kg, b.rudder_N_kg}};
+/// N ships' ForceConstants, ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]] inline BasicForceConstants<Lanes<N>> zip(const std::array<const ForceConstants*, N>& s) {
+  using C = ForceConstants;
+  return {zip(members(s, &C::hull)),        gather(s, &C::rho_D2_kgpm),
+          gather(s, &C::wash_per_N_m2ps2),  gather(s, &C::wash_per_load),
+          gather(s, &C::rudder_X_kgpm),     gather(s, &C::rudder_Y_kgpm),
+          gather(s, &C::rudder_N_kg)};
 }
 
 /// The ForceConstants of a ship at water density rho with the given shallow-water factors.
@@ -136,7 +162,7 @@ struct BasicPropellerInflow {
 using PropellerInflow = BasicPropellerInflow<double>;
 
 /// Drift angle and the effective wake (MMG eq. 16, either wake model; no wake when moving
-/// astern), with beta_P = beta - x'_P r' and r' = r L / U. For double or Lanes2 (see lanes.hpp:
+/// astern), with beta_P = beta - x'_P r' and r' = r L / U. For double or the lanes (see lanes.hpp:
 /// the lanes leave rest and astern to the scalar code).
 template <class T, class F>
 [[gnu::always_inline]]
@@ -324,7 +350,7 @@ inline WrenchOf<T> hull_wrench(const ShipParams& params, const BasicHullCoeffici
   T inv_U = inv_speed_spm;
   const T yaw_speed = abs_of(r_radps) * params.length_pp_m;
   if constexpr (kLanes<T>) {
-    const Mask2 yawing = yaw_speed > speed_mps;
+    const auto yawing = yaw_speed > speed_mps;
     U = select(yawing, yaw_speed, U);
     inv_U = select(yawing, 1.0 / yaw_speed, inv_U);
   } else {

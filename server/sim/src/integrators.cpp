@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstddef>
+#include <cstring>
+#include <utility>
 
 #include "fast_math.hpp"
 #include "lastmile/core/angles.hpp"
@@ -168,23 +171,29 @@ StateDot heun_sum(const StateDot& a, const StateDot& b) {
 // middle stages share theirs, and a steady rudder keeps its angle over whole steps)
 class StageRudder {
  public:
-  StageRudder(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad)
-      : params_(params),
-        forces_(forces),
-        angle_rad_(delta_rad),
-        angle_(detail::rudder_angle(params, forces, delta_rad)) {}
+  StageRudder() = default;
+  StageRudder(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad) {
+    start(params, forces, delta_rad);
+  }
+  // the angle at the step's start, for a ship with the step's force constants
+  void start(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad) {
+    params_ = &params;
+    forces_ = &forces;
+    angle_rad_ = delta_rad;
+    angle_ = detail::rudder_angle(params, forces, delta_rad);
+  }
   [[gnu::always_inline]] const detail::RudderAngle& at(double delta_rad) {
     if (delta_rad != angle_rad_) {
       angle_rad_ = delta_rad;
-      angle_ = detail::rudder_angle(params_, forces_, delta_rad);
+      angle_ = detail::rudder_angle(*params_, *forces_, delta_rad);
     }
     return angle_;
   }
 
  private:
-  const ShipParams& params_;
-  const detail::ForceConstants& forces_;
-  double angle_rad_;
+  const ShipParams* params_ = nullptr;
+  const detail::ForceConstants* forces_ = nullptr;
+  double angle_rad_ = 0.0;
   detail::RudderAngle angle_;
 };
 
@@ -340,21 +349,25 @@ void step_baseline(const ShipParams& params, ShipState& state, const ShipControl
 
 namespace {
 
+using detail::Lanes;
 using detail::Lanes2;
 
-// Two ships' continuous state and actuator positions, one per lane (the part of step()'s stage
+// N ships' continuous state and actuator positions, ship i in lane i (the part of step()'s stage
 // state that the lanes carry: no anchor, no heave, pitch and roll)
-struct PairState {
-  Lanes2 north_m, east_m, psi_rad, u_mps, v_mps, r_radps;
-  Lanes2 delta_rad, n_rps, pitch_ratio;
+template <std::size_t N>
+struct LaneState {
+  Lanes<N> north_m, east_m, psi_rad, u_mps, v_mps, r_radps;
+  Lanes<N> delta_rad, n_rps, pitch_ratio;
 };
 
-PairState pair_state(const ShipState& a, const ShipState& b) {
-  return {{a.north_m, b.north_m},     {a.east_m, b.east_m},   {a.psi_rad, b.psi_rad},
-          {a.u_mps, b.u_mps},         {a.v_mps, b.v_mps},     {a.r_radps, b.r_radps},
-          {a.delta_rad, b.delta_rad}, {a.n_rps, b.n_rps},     {a.pitch_ratio, b.pitch_ratio}};
+template <std::size_t N>
+[[gnu::always_inline]] inline LaneState<N> lane_state(const std::array<const ShipState*, N>& s) {
+  using S = ShipState;
+  using detail::gather;
+  return {gather(s, &S::north_m),   gather(s, &S::east_m), gather(s, &S::psi_rad),
+          gather(s, &S::u_mps),     gather(s, &S::v_mps),  gather(s, &S::r_radps),
+          gather(s, &S::delta_rad), gather(s, &S::n_rps),  gather(s, &S::pitch_ratio)};
 }
-
 
 // whether step() of this ship over this step needs nothing that the lanes leave out: the
 // anchor, tug or other point forces, running thrusters, and (as far as the start and end of the
@@ -532,56 +545,118 @@ class PairSeakeeping {
   detail::LaneSeakeepingState k_[4];
 };
 
-}  // namespace
+// The heave, pitch and roll of N ships over a step that the lanes took, two at a time by
+// PairSeakeeping (ships 0 and 1, 2 and 3, ...), from the midship points of the lanes' four
+// RK4 stages. They do not couple into the lanes' motion, so they run after it, in a function of
+// their own: called at each stage from within the lanes, they would make the lanes keep their
+// registers in memory across the calls, and share their stack frame. `ships` still hold the
+// step's start; their heave, pitch and roll (and the anchor's place) come out as step() leaves
+// them.
+template <std::size_t N>
+[[gnu::noinline]] void step_lanes_seakeeping(const ShipParams& params,
+                                             const std::array<ShipState*, N>& ships,
+                                             const std::array<const EnvSample*, N>& envs,
+                                             double dt_s, const double (&stage_north_m)[4][N],
+                                             const double (&stage_east_m)[4][N]) {
+  for (std::size_t p = 0; p < N; p += 2) {
+    PairSeakeeping sea(params, *ships[p], *envs[p], *ships[p + 1], *envs[p + 1], dt_s);
+    for (int stage = 0; stage < 4; ++stage) {
+      const auto k = static_cast<std::size_t>(stage);
+      sea.stage(stage, Lanes2(stage_north_m[k][p], stage_north_m[k][p + 1]),
+                Lanes2(stage_east_m[k][p], stage_east_m[k][p + 1]), dt_s);
+    }
+    sea.finish(dt_s, *ships[p], *ships[p + 1]);
+  }
+}
 
-bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
-               const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
-               const EnvSample& env_b, double dt_s) {
-  if (&a == &b) {
-    // one ship twice: two steps in a row
-    step(params, a, controls_a, env_a, dt_s, Integrator::rk4);
-    step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
-    return false;
+// pointers to the elements of `a`
+template <class T, std::size_t N>
+[[gnu::always_inline]] inline std::array<const T*, N> pointers(const std::array<T, N>& a) {
+  std::array<const T*, N> out;
+  for (std::size_t i = 0; i < N; ++i) out[i] = &a[i];
+  return out;
+}
+
+// copies of the ships' states, made in place
+template <std::size_t N, std::size_t... I>
+[[gnu::always_inline]] inline std::array<ShipState, N> copies(
+    const std::array<ShipState*, N>& ships, std::index_sequence<I...>) {
+  return {*ships[I]...};
+}
+
+// copies of the StepEnvironments of the first ships' samples, one after the other
+template <std::size_t N, std::size_t... I>
+[[gnu::always_inline]] inline std::array<detail::StepEnvironment, sizeof...(I)> step_environments(
+    const ShipParams& params, const std::array<const EnvSample*, N>& envs,
+    std::index_sequence<I...>) {
+  // (a braced list is evaluated in order, each element copied before the next call)
+  return {detail::step_environment(params, *envs[I])...};
+}
+
+// N RK4 step()s of N different ships with the same parameters in the lanes, where every ship
+// can be stepped there (lanes_can_step()) and no stage meets what only step() handles: the
+// same bits as step() of each. Returns false, with every ship as it was, otherwise.
+template <std::size_t N>
+[[gnu::always_inline]] inline bool step_lanes(const ShipParams& params,
+                                              const std::array<ShipState*, N>& ships,
+                                              const std::array<const ShipControls*, N>& controls,
+                                              const std::array<const EnvSample*, N>& envs,
+                                              double dt_s) {
+  std::array<ShipState, N> ends = copies(ships, std::make_index_sequence<N>());
+  std::array<const ShipState*, N> starts_of;
+  std::array<const ShipState*, N> ends_of;
+  for (std::size_t i = 0; i < N; ++i) {
+    advance_actuators(params, ends[i], *controls[i], dt_s);
+    if (!lanes_can_step(params, *ships[i], ends[i], *controls[i])) return false;
+    starts_of[i] = ships[i];
+    ends_of[i] = &ends[i];
   }
-  ShipState end_a = a;
-  ShipState end_b = b;
-  advance_actuators(params, end_a, controls_a, dt_s);
-  advance_actuators(params, end_b, controls_b, dt_s);
-  const auto each_alone = [&] {
-    step(params, a, controls_a, env_a, dt_s, Integrator::rk4);
-    step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
-    return false;
-  };
-  if (!lanes_can_step(params, a, end_a, controls_a) ||
-      !lanes_can_step(params, b, end_b, controls_b)) {
-    return each_alone();
+  // step_environment()'s reference holds until the next call: all but the last one copied
+  const std::array<detail::StepEnvironment, N - 1> step_envs =
+      step_environments(params, envs, std::make_index_sequence<N - 1>());
+  std::array<const detail::StepEnvironment*, N> step_envs_of;
+  for (std::size_t i = 0; i < N - 1; ++i) step_envs_of[i] = &step_envs[i];
+  step_envs_of[N - 1] = &detail::step_environment(params, *envs[N - 1]);
+  const detail::BasicStepEnvironment<Lanes<N>> step_env = detail::zip(step_envs_of);
+  const std::array<const EnvSample*, N>& env_of = envs;
+  const Lanes<N> wind_speed_mps = detail::gather(env_of, &EnvSample::wind_speed_mps);
+  const LaneState<N> start = lane_state(starts_of);
+  const LaneState<N> end = lane_state(ends_of);
+  detail::BasicSinCos<Lanes<N>> start_heading;
+  for (std::size_t i = 0; i < N; ++i) {
+    const SinCos trig = phase_sin_cos(ships[i]->psi_rad);
+    start_heading.sin.raw[i] = trig.sin;
+    start_heading.cos.raw[i] = trig.cos;
   }
-  // step_environment() keeps one ship's worth per parameters: the first one copied
-  const detail::StepEnvironment step_env_a = detail::step_environment(params, env_a);
-  const detail::StepEnvironment& step_env_b = detail::step_environment(params, env_b);
-  const detail::BasicStepEnvironment<Lanes2> step_env = detail::zip(step_env_a, step_env_b);
-  const Lanes2 wind_speed_mps(env_a.wind_speed_mps, env_b.wind_speed_mps);
-  const PairState start = pair_state(a, b);
-  const PairState end = pair_state(end_a, end_b);
-  const SinCos trig_a = phase_sin_cos(a.psi_rad);
-  const SinCos trig_b = phase_sin_cos(b.psi_rad);
-  const detail::BasicSinCos<Lanes2> start_heading{{trig_a.sin, trig_b.sin},
-                                                  {trig_a.cos, trig_b.cos}};
-  StageRudder rudder_a(params, step_env_a.forces, a.delta_rad);
-  StageRudder rudder_b(params, step_env_b.forces, b.delta_rad);
+  // the rudder at the stages, as interpolate_rudder_and_shaft() leaves it (at the start, at
+  // mid-step for the middle two, at the end): worked out before the stages, one ship at a time
+  std::array<detail::RudderAngle, N> angles[3];
+  for (std::size_t i = 0; i < N; ++i) {
+    const double from = ships[i]->delta_rad;
+    const double to = ends[i].delta_rad;
+    StageRudder rudder(params, step_envs_of[i]->forces, from);
+    angles[0][i] = rudder.at(from);
+    angles[1][i] = rudder.at(from + 0.5 * (to - from));
+    angles[2][i] = rudder.at(from + 1.0 * (to - from));
+  }
+  detail::BasicRudderAngle<Lanes<N>> stage_rudders[3];
+  for (int at = 0; at < 3; ++at) stage_rudders[at] = detail::zip(pointers(angles[at]));
   const DerivedShipConstants& c = params.derived;
   detail::LaneFallback fallback;
-  PairState state = start;
-  // heave, pitch and roll: the two ships' stages beside the lanes'
-  PairSeakeeping sea(params, a, env_a, b, env_b, dt_s);
-  // step()'s derivatives_at() on both lanes, for RK4 stage `stage`
+  LaneState<N> state = start;
+  // heave, pitch and roll: the ships' stages beside the lanes'
+  // the stages' midship points, for the heave, pitch and roll after the lanes
+  double stage_north_m[4][N];
+  double stage_east_m[4][N];
+  // step()'s derivatives_at() on every lane, for RK4 stage `stage`
   const auto rates = [&](int stage) __attribute__((always_inline)) {
-    sea.stage(stage, state.north_m, state.east_m, dt_s);
-    const detail::BasicSinCos<Lanes2> heading =
+    std::memcpy(stage_north_m[stage], &state.north_m.raw, sizeof(stage_north_m[stage]));
+    std::memcpy(stage_east_m[stage], &state.east_m.raw, sizeof(stage_east_m[stage]));
+    const detail::BasicSinCos<Lanes<N>> heading =
         detail::rotate(start_heading, state.psi_rad - start.psi_rad);
-    const detail::BasicRudderAngle<Lanes2> rudder =
-        detail::zip(rudder_a.at(state.delta_rad[0]), rudder_b.at(state.delta_rad[1]));
-    const detail::BasicStageForces<Lanes2> forces = detail::stage_forces(
+    const detail::BasicRudderAngle<Lanes<N>>& rudder =
+        stage_rudders[stage == 0 ? 0 : stage == 3 ? 2 : 1];
+    const detail::BasicStageForces<Lanes<N>> forces = detail::stage_forces(
         params, step_env, wind_speed_mps, state.u_mps, state.v_mps, state.r_radps,
         state.n_rps, state.pitch_ratio, heading.cos, heading.sin, rudder.trig, fallback);
     return detail::motion_rates(c, forces.wrench, forces.lift, rudder, state.u_mps,
@@ -589,35 +664,123 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
                                 step_env.current_north_mps, step_env.current_east_mps);
   };
   // step()'s RK4, stage by stage
-  const detail::BasicMotionRates<Lanes2> k1 = rates(0);
+  const detail::BasicMotionRates<Lanes<N>> k1 = rates(0);
   set_motion(state, start, k1, 0.5 * dt_s);
   interpolate_rudder_and_shaft(state, start, end, 0.5);
-  const detail::BasicMotionRates<Lanes2> k2 = rates(1);
+  const detail::BasicMotionRates<Lanes<N>> k2 = rates(1);
   set_motion(state, start, k2, 0.5 * dt_s);
-  const detail::BasicMotionRates<Lanes2> k3 = rates(2);
+  const detail::BasicMotionRates<Lanes<N>> k3 = rates(2);
   set_motion(state, start, k3, dt_s);
   interpolate_rudder_and_shaft(state, start, end, 1.0);
-  const detail::BasicMotionRates<Lanes2> k4 = rates(3);
-  if (fallback.taken) return each_alone();
-  detail::BasicMotionRates<Lanes2> k;
+  const detail::BasicMotionRates<Lanes<N>> k4 = rates(3);
+  if (fallback.taken) return false;
+  detail::BasicMotionRates<Lanes<N>> k;
   rk4_motion_sum(k, k1, k2, k3, k4);
   set_motion(state, start, k, dt_s);
+  // heave, pitch and roll from the ships' states at the step's start, then the rest
+  step_lanes_seakeeping<N>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
   // back into the ships' states, as step() leaves them
-  int lane = 0;
-  for (ShipState* ship : {&a, &b}) {
-    const ShipState& ship_end = lane == 0 ? end_a : end_b;
-    const ShipState ship_start = *ship;
+  for (std::size_t lane = 0; lane < N; ++lane) {
+    ShipState* ship = ships[lane];
     ship->north_m = state.north_m[lane];
     ship->east_m = state.east_m[lane];
     ship->psi_rad = core::wrap_two_pi(state.psi_rad[lane]);
     ship->u_mps = state.u_mps[lane];
     ship->v_mps = state.v_mps[lane];
     ship->r_radps = state.r_radps[lane];
-    interpolate_actuators(*ship, ship_start, ship_end, 1.0);
-    ++lane;
+    // (the actuators from the step's start, which their fields still hold)
+    interpolate_actuators(*ship, *ship, ends[lane], 1.0);
   }
-  sea.finish(dt_s, a, b);
   return true;
+}
+
+// step_four()'s lanes: compiled for AVX2 (the four lanes in one register), called only where
+// the processor has it. AVX2 without FMA gives the same bits as step(). Only this function is
+// compiled for AVX2: what it calls and does not inline is the x86-64 baseline's code, so that
+// no AVX2 code can stand in for a baseline function elsewhere (a clone of an inline function
+// compiled here is never linked in place of another TU's).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LASTMILE_SIM_FOUR_LANES 1
+__attribute__((target("avx2"), noinline)) bool step_four_lanes(
+    const ShipParams& params, const std::array<ShipState*, 4>& ships,
+    const std::array<const ShipControls*, 4>& controls,
+    const std::array<const EnvSample*, 4>& envs, double dt_s) {
+  return step_lanes<4>(params, ships, controls, envs, dt_s);
+}
+#endif
+
+}  // namespace
+
+bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
+               const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
+               const EnvSample& env_b, double dt_s) {
+  if (&a != &b &&
+      step_lanes<2>(params, {&a, &b}, {&controls_a, &controls_b}, {&env_a, &env_b}, dt_s)) {
+    return true;
+  }
+  // each ship alone (`a` and `b` the same object: two step()s of it in a row)
+  step(params, a, controls_a, env_a, dt_s, Integrator::rk4);
+  step(params, b, controls_b, env_b, dt_s, Integrator::rk4);
+  return false;
+}
+
+namespace detail {
+
+bool four_lanes_available() {
+#if defined(LASTMILE_SIM_FOUR_LANES)
+  static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+}  // namespace detail
+
+namespace detail {
+
+bool step_in_four_lanes(const ShipParams& params, const std::array<ShipStep, 4>& ships,
+                        double dt_s) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      if (&ships[i].state == &ships[j].state) return false;
+    }
+  }
+#if defined(LASTMILE_SIM_FOUR_LANES)
+  return four_lanes_available() &&
+         step_four_lanes(params,
+                         {&ships[0].state, &ships[1].state, &ships[2].state, &ships[3].state},
+                         {&ships[0].controls, &ships[1].controls, &ships[2].controls,
+                          &ships[3].controls},
+                         {&ships[0].env, &ships[1].env, &ships[2].env, &ships[3].env}, dt_s);
+#else
+  return false;
+#endif
+}
+
+}  // namespace detail
+
+int step_four(const ShipParams& params, const std::array<ShipStep, 4>& ships, double dt_s) {
+  if (detail::step_in_four_lanes(params, ships, dt_s)) return 4;
+  // ships 0 and 1, then 2 and 3 (a ship more than once: step()s in order, as step_pair() does
+  // for one ship twice, so that every repeat is stepped again)
+  bool distinct = true;
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = i + 1; j < 4; ++j) distinct = distinct && &ships[i].state != &ships[j].state;
+  }
+  if (!distinct) {
+    for (const ShipStep& s : ships) step(params, s.state, s.controls, s.env, dt_s, Integrator::rk4);
+    return 0;
+  }
+  int in_lanes = 0;
+  for (std::size_t p = 0; p < 4; p += 2) {
+    const ShipStep& a = ships[p];
+    const ShipStep& b = ships[p + 1];
+    if (step_pair(params, a.state, a.controls, a.env, b.state, b.controls, b.env, dt_s)) {
+      in_lanes += 2;
+    }
+  }
+  return in_lanes;
 }
 
 }  // namespace lastmile::sim

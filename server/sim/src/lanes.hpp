@@ -1,19 +1,22 @@
 #pragma once
 /// \file lanes.hpp
-/// Internal: two doubles side by side (one SSE2 register on x86-64), so that one copy of the
-/// model's stage arithmetic steps two ships at once (step_pair()). Every operation is the
+/// Internal: two or four doubles side by side (one SSE2 or AVX register on x86-64), so that one
+/// copy of the model's stage arithmetic steps two ships at once (step_pair()) or four
+/// (step_four()). Every operation is the
 /// IEEE operation of double on each lane, in the order the source gives: a lane's result is the
 /// same, bit for bit, as the scalar code's (the library fuses no multiply-adds:
 /// -ffp-contract=off). The helpers below (select(), sqrt_of(), ...) have double overloads too,
-/// so that the force kernels are written once for both, and a kernel's rare branches (rest,
+/// so that the force kernels are written once for all, and a kernel's rare branches (rest,
 /// astern, calm air) are taken in place by the scalar code and only noted by the lanes
-/// (LaneFallback), whose caller then steps both ships with the scalar code instead.
+/// (LaneFallback), whose caller then steps the ships with the scalar code instead.
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -21,48 +24,104 @@
 
 namespace lastmile::sim::detail {
 
-/// A lane-wise comparison result: all bits set where true.
-struct Mask2 {
-  using Bits = std::int64_t __attribute__((vector_size(16)));
-  Bits bits;
-  friend Mask2 operator!(Mask2 m) { return {~m.bits}; }
-};
-
-/// True where any lane is true.
-[[gnu::always_inline]] inline bool any(Mask2 m) { return (m.bits[0] | m.bits[1]) != 0; }
-
-/// Two doubles, lane 0 and lane 1; a double converts to both lanes.
-struct Lanes2 {
+/// The vector types of N lanes: N doubles, and N 64-bit masks (GCC vector extensions).
+template <std::size_t N>
+struct LaneVectors;
+template <>
+struct LaneVectors<2> {
   using Raw = double __attribute__((vector_size(16)));
-  Raw raw;
-  Lanes2() = default;  // uninitialised, as a double (the kernels' structs give their zeros)
-  Lanes2(double x) : raw{x, x} {}  // NOLINT: a constant broadcasts to both lanes
-  Lanes2(double lane0, double lane1) : raw{lane0, lane1} {}
-  explicit Lanes2(Raw r) : raw(r) {}
-  double operator[](int lane) const { return raw[lane]; }
-  friend Lanes2 operator+(Lanes2 a, Lanes2 b) { return Lanes2(a.raw + b.raw); }
-  friend Lanes2 operator-(Lanes2 a, Lanes2 b) { return Lanes2(a.raw - b.raw); }
-  friend Lanes2 operator*(Lanes2 a, Lanes2 b) { return Lanes2(a.raw * b.raw); }
-  friend Lanes2 operator/(Lanes2 a, Lanes2 b) { return Lanes2(a.raw / b.raw); }
-  friend Lanes2 operator-(Lanes2 a) { return Lanes2(-a.raw); }
-  Lanes2& operator+=(Lanes2 b) { raw += b.raw; return *this; }
-  Lanes2& operator-=(Lanes2 b) { raw -= b.raw; return *this; }
-  friend Mask2 operator<(Lanes2 a, Lanes2 b) { return {a.raw < b.raw}; }
-  friend Mask2 operator>(Lanes2 a, Lanes2 b) { return {a.raw > b.raw}; }
-  friend Mask2 operator<=(Lanes2 a, Lanes2 b) { return {a.raw <= b.raw}; }
-  friend Mask2 operator>=(Lanes2 a, Lanes2 b) { return {a.raw >= b.raw}; }
-  friend Mask2 operator==(Lanes2 a, Lanes2 b) { return {a.raw == b.raw}; }
-  friend Mask2 operator!=(Lanes2 a, Lanes2 b) { return {a.raw != b.raw}; }
+  using Bits = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct LaneVectors<4> {
+  using Raw = double __attribute__((vector_size(32)));
+  using Bits = std::int64_t __attribute__((vector_size(32)));
 };
 
-/// True for the lane type (false for double).
+/// A lane-wise comparison result: all bits set where true.
+template <std::size_t N>
+struct Mask {
+  using Bits = typename LaneVectors<N>::Bits;
+  Bits bits;
+  friend Mask operator!(Mask m) { return {~m.bits}; }
+};
+using Mask2 = Mask<2>;
+using Mask4 = Mask<4>;
+
+/// True where any lane is true (the lanes' sign bits, as one SSE2 instruction gathers them).
+[[gnu::always_inline]] inline bool any(Mask2 m) {
+#if defined(__SSE2__)
+  return _mm_movemask_pd(reinterpret_cast<__m128d>(m.bits)) != 0;
+#else
+  return (m.bits[0] | m.bits[1]) != 0;
+#endif
+}
+[[gnu::always_inline]] inline bool any(Mask4 m) {
+  return any(Mask2{__builtin_shufflevector(m.bits, m.bits, 0, 1) |
+                   __builtin_shufflevector(m.bits, m.bits, 2, 3)});
+}
+
+/// N doubles, lane 0 to lane N - 1; a double converts to every lane. Two lanes are one SSE2
+/// register; four are one AVX register where the code is compiled for AVX2 (step_four()), and
+/// two SSE2 registers elsewhere.
+template <std::size_t N>
+struct Lanes {
+  static constexpr std::size_t kWidth = N;
+  using Raw = typename LaneVectors<N>::Raw;
+  Raw raw;
+  Lanes() = default;  // uninitialised, as a double (the kernels' structs give their zeros)
+  Lanes(double x) : raw(splat(x, std::make_index_sequence<N>())) {}  // NOLINT: to every lane
+  template <class... D>
+    requires(sizeof...(D) == N && N > 1)
+  Lanes(D... lane) : raw{static_cast<double>(lane)...} {}  // NOLINT: one double per lane
+  explicit Lanes(Raw r) : raw(r) {}
+  double operator[](std::size_t lane) const { return raw[lane]; }
+  friend Lanes operator+(Lanes a, Lanes b) { return Lanes(a.raw + b.raw); }
+  friend Lanes operator-(Lanes a, Lanes b) { return Lanes(a.raw - b.raw); }
+  friend Lanes operator*(Lanes a, Lanes b) { return Lanes(a.raw * b.raw); }
+  friend Lanes operator/(Lanes a, Lanes b) { return Lanes(a.raw / b.raw); }
+  friend Lanes operator-(Lanes a) { return Lanes(-a.raw); }
+  Lanes& operator+=(Lanes b) { raw += b.raw; return *this; }
+  Lanes& operator-=(Lanes b) { raw -= b.raw; return *this; }
+  friend Mask<N> operator<(Lanes a, Lanes b) { return {a.raw < b.raw}; }
+  friend Mask<N> operator>(Lanes a, Lanes b) { return {a.raw > b.raw}; }
+  friend Mask<N> operator<=(Lanes a, Lanes b) { return {a.raw <= b.raw}; }
+  friend Mask<N> operator>=(Lanes a, Lanes b) { return {a.raw >= b.raw}; }
+  friend Mask<N> operator==(Lanes a, Lanes b) { return {a.raw == b.raw}; }
+  friend Mask<N> operator!=(Lanes a, Lanes b) { return {a.raw != b.raw}; }
+
+ private:
+  // x on every lane, as it is (not 0 + x, which would turn -0 into +0)
+  template <std::size_t... I>
+  static Raw splat(double x, std::index_sequence<I...>) {
+    return Raw{(static_cast<void>(I), x)...};
+  }
+};
+using Lanes2 = Lanes<2>;
+using Lanes4 = Lanes<4>;
+
+/// True for the lane types (false for double).
 template <class T>
-inline constexpr bool kLanes = std::is_same_v<T, Lanes2>;
+inline constexpr bool kLanes = false;
+template <std::size_t N>
+inline constexpr bool kLanes<Lanes<N>> = true;
+
+/// Lanes `first` and `first + 1` of four.
+[[gnu::always_inline]] inline Lanes2 half_of(Lanes4 x, std::size_t first) {
+  return first == 0 ? Lanes2(__builtin_shufflevector(x.raw, x.raw, 0, 1))
+                    : Lanes2(__builtin_shufflevector(x.raw, x.raw, 2, 3));
+}
+/// Four lanes from two halves.
+[[gnu::always_inline]] inline Lanes4 join(Lanes2 low, Lanes2 high) {
+  return Lanes4(__builtin_shufflevector(low.raw, high.raw, 0, 1, 2, 3));
+}
 
 /// a where m, else b.
 [[gnu::always_inline]] inline double select(bool m, double a, double b) { return m ? a : b; }
-[[gnu::always_inline]] inline Lanes2 select(Mask2 m, Lanes2 a, Lanes2 b) {
-  return Lanes2(m.bits ? a.raw : b.raw);
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> select(Mask<N> m, std::type_identity_t<Lanes<N>> a,
+                                              std::type_identity_t<Lanes<N>> b) {
+  return Lanes<N>(m.bits ? a.raw : b.raw);
 }
 
 /// Square root (IEEE, correctly rounded on each lane).
@@ -74,29 +133,41 @@ inline constexpr bool kLanes = std::is_same_v<T, Lanes2>;
   return {std::sqrt(x[0]), std::sqrt(x[1])};
 #endif
 }
+/// Four lanes as two halves: the SSE2 instruction, which code for any x86-64 may hold (a
+/// 256-bit square root needs AVX enabled where it is written, not only where it is inlined).
+[[gnu::always_inline]] inline Lanes4 sqrt_of(Lanes4 x) {
+  return join(sqrt_of(half_of(x, 0)), sqrt_of(half_of(x, 2)));
+}
 
 /// |x| (the sign bit cleared, as std::abs).
 [[gnu::always_inline]] inline double abs_of(double x) { return std::abs(x); }
-[[gnu::always_inline]] inline Lanes2 abs_of(Lanes2 x) {
-  const Mask2::Bits magnitude = reinterpret_cast<Mask2::Bits>(x.raw) & INT64_MAX;
-  return Lanes2(reinterpret_cast<Lanes2::Raw>(magnitude));
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> abs_of(Lanes<N> x) {
+  using Bits = typename Mask<N>::Bits;
+  const Bits magnitude = reinterpret_cast<Bits>(x.raw) & INT64_MAX;
+  return Lanes<N>(reinterpret_cast<typename Lanes<N>::Raw>(magnitude));
 }
 
 /// The magnitude of x with the sign of s (as std::copysign).
 [[gnu::always_inline]] inline double copysign_of(double x, double s) {
   return std::copysign(x, s);
 }
-[[gnu::always_inline]] inline Lanes2 copysign_of(Lanes2 x, Lanes2 s) {
-  const Mask2::Bits magnitude = reinterpret_cast<Mask2::Bits>(x.raw) & INT64_MAX;
-  const Mask2::Bits sign = reinterpret_cast<Mask2::Bits>(s.raw) & INT64_MIN;
-  return Lanes2(reinterpret_cast<Lanes2::Raw>(magnitude | sign));
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> copysign_of(Lanes<N> x,
+                                                   std::type_identity_t<Lanes<N>> s) {
+  using Bits = typename Mask<N>::Bits;
+  const Bits magnitude = reinterpret_cast<Bits>(x.raw) & INT64_MAX;
+  const Bits sign = reinterpret_cast<Bits>(s.raw) & INT64_MIN;
+  return Lanes<N>(reinterpret_cast<typename Lanes<N>::Raw>(magnitude | sign));
 }
 
 /// x clamped to [lo, hi] (as std::clamp: lo where x < lo, hi where hi < x).
 [[gnu::always_inline]] inline double clamp_of(double x, double lo, double hi) {
   return std::clamp(x, lo, hi);
 }
-[[gnu::always_inline]] inline Lanes2 clamp_of(Lanes2 x, Lanes2 lo, Lanes2 hi) {
+template <std::size_t N>
+[[gnu::always_inline]] inline Lanes<N> clamp_of(Lanes<N> x, std::type_identity_t<Lanes<N>> lo,
+                                                std::type_identity_t<Lanes<N>> hi) {
   return select(x < lo, lo, select(hi < x, hi, x));
 }
 
@@ -111,7 +182,8 @@ struct LaneFallback {
 /// Whether the scalar code takes a rare branch (c).
 [[gnu::always_inline]] inline bool rare(bool c, NoFallback&) { return c; }
 /// Never for the lanes, which note it instead where any lane would.
-[[gnu::always_inline]] inline bool rare(Mask2 c, LaneFallback& f) {
+template <std::size_t N>
+[[gnu::always_inline]] inline bool rare(Mask<N> c, LaneFallback& f) {
   if (any(c)) f.taken = true;
   return false;
 }

@@ -3,6 +3,7 @@
 /// Internal pieces shared by the force functions and derivatives(): the per-step environment,
 /// the wind with a known heading, and the anchor pull (the inline force kernels come with it).
 
+#include <array>
 #include <cmath>
 
 #include "force_kernels.hpp"
@@ -25,13 +26,12 @@ struct BasicWindConstants {
 };
 using WindConstants = BasicWindConstants<double>;
 
-/// Two ships' WindConstants, one per lane.
-inline BasicWindConstants<Lanes2> zip(const WindConstants& a, const WindConstants& b) {
-  return {{a.X_kgpm, b.X_kgpm},
-          {a.Y_kgpm, b.Y_kgpm},
-          {a.cross, b.cross},
-          {a.centroid_m, b.centroid_m},
-          {a.lever_shift_m, b.lever_shift_m}};
+/// N ships' WindConstants, ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]] inline BasicWindConstants<Lanes<N>> zip(const std::array<const WindConstants*, N>& s) {
+  using W = WindConstants;
+  return {gather(s, &W::X_kgpm), gather(s, &W::Y_kgpm), gather(s, &W::cross),
+          gather(s, &W::centroid_m), gather(s, &W::lever_shift_m)};
 }
 
 /// The WindConstants of a ship at air density `air_density_kgpm3`.
@@ -47,8 +47,8 @@ struct AnchorPull {
 
 /// What derivatives() needs from the environment and the ship that does not change with the
 /// state: computed once per step by the integrator (the environment sample is the same for all
-/// stages of a step, only its time moves), once per call by derivatives(). Per lane for Lanes2
-/// (two ships with the same parameters: the flags are the parameters').
+/// stages of a step, only its time moves), once per call by derivatives(). Per lane for the lanes
+/// (ships with the same parameters: the flags are the parameters').
 template <class T>
 struct BasicStepEnvironment {
   BasicForceConstants<T> forces;        ///< hull, propeller and rudder constants at depth, density
@@ -62,16 +62,18 @@ struct BasicStepEnvironment {
 };
 using StepEnvironment = BasicStepEnvironment<double>;
 
-/// Two ships' StepEnvironments (of the same parameters), one per lane.
-inline BasicStepEnvironment<Lanes2> zip(const StepEnvironment& a, const StepEnvironment& b) {
-  return {zip(a.forces, b.forces),
-          zip(a.wind_constants, b.wind_constants),
-          {a.current_north_mps, b.current_north_mps},
-          {a.current_east_mps, b.current_east_mps},
-          {a.wind_cos_from, b.wind_cos_from},
-          {a.wind_sin_from, b.wind_sin_from},
-          a.wind,
-          a.thrusters};
+/// N ships' StepEnvironments (of the same parameters), ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]] inline BasicStepEnvironment<Lanes<N>> zip(const std::array<const StepEnvironment*, N>& s) {
+  using E = StepEnvironment;
+  return {zip(members(s, &E::forces)),
+          zip(members(s, &E::wind_constants)),
+          gather(s, &E::current_north_mps),
+          gather(s, &E::current_east_mps),
+          gather(s, &E::wind_cos_from),
+          gather(s, &E::wind_sin_from),
+          s[0]->wind,
+          s[0]->thrusters};
 }
 
 /// The state-independent part of the environment for derivatives_with_heading(). The last
@@ -89,7 +91,7 @@ inline constexpr double kCalmAir_mps = 1e-9;
 /// With V the apparent wind speed and gamma its angle off the bow, cos(gamma) = -air_x / V and
 /// sin(gamma) = -air_y / V, so X = X_kgpm air_x V / D, Y = Y_kgpm air_y V / D with
 /// D = 1 - cross air_x^2 air_y^2 / V^4: one square root and one division, no angle.
-/// For double or Lanes2 (the lanes leave calm air to the scalar code).
+/// For double or the lanes (the lanes leave calm air to the scalar code).
 template <class T, class F>
 [[gnu::always_inline]]
 inline WrenchOf<T> wind_from_air(const BasicWindConstants<T>& w, T air_x, T air_y, F& fallback) {
@@ -134,7 +136,7 @@ inline WrenchOf<T> wind_force_with_heading(const BasicStepEnvironment<T>& step_e
     y -= wind_speed_mps * sin_rel;
   };
   if constexpr (kLanes<T>) {
-    const Mask2 blowing = wind_speed_mps != 0.0;
+    const auto blowing = wind_speed_mps != 0.0;
     if (any(blowing)) {
       T x = air_x;
       T y = air_y;
@@ -181,12 +183,15 @@ struct BasicRudderAngle {
 };
 using RudderAngle = BasicRudderAngle<double>;
 
-/// Two ships' RudderAngles, one per lane.
-inline BasicRudderAngle<Lanes2> zip(const RudderAngle& a, const RudderAngle& b) {
-  return {{{a.trig.sin, b.trig.sin}, {a.trig.cos, b.trig.cos}},
-          {{a.accel_per_lift.X_N, b.accel_per_lift.X_N},
-           {a.accel_per_lift.Y_N, b.accel_per_lift.Y_N},
-           {a.accel_per_lift.N_Nm, b.accel_per_lift.N_Nm}}};
+/// N ships' RudderAngles, ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]]
+inline BasicRudderAngle<Lanes<N>> zip(const std::array<const RudderAngle*, N>& s) {
+  const std::array<const SinCos*, N> trig = members(s, &RudderAngle::trig);
+  const std::array<const Wrench*, N> accel = members(s, &RudderAngle::accel_per_lift);
+  return {{gather(trig, &SinCos::sin), gather(trig, &SinCos::cos)},
+          {gather(accel, &Wrench::X_N), gather(accel, &Wrench::Y_N),
+           gather(accel, &Wrench::N_Nm)}};
 }
 
 /// The RudderAngle of delta_rad for a ship with the step's force constants.
@@ -198,7 +203,7 @@ inline RudderAngle rudder_angle(const ShipParams& params, const ForceConstants& 
 
 /// The forces of a stage that every ship has: hull, propeller and wind (without the rudder's,
 /// which enters the rates through its lift), for the through-water motion u, v, r and the
-/// shaft; for double or Lanes2.
+/// shaft; for double or the lanes.
 template <class T>
 struct BasicStageForces {
   WrenchOf<T> wrench;  ///< hull, propeller and wind, body frame, about midship
@@ -238,7 +243,7 @@ inline BasicStageForces<T> stage_forces(const ShipParams& params,
   return out;
 }
 
-/// The rates of the pose and the through-water velocities; for double or Lanes2.
+/// The rates of the pose and the through-water velocities; for double or the lanes.
 template <class T>
 struct BasicMotionRates {
   T north_mps = 0.0;   ///< over ground [m/s]
@@ -321,6 +326,16 @@ inline StateDot derivatives_with_heading(const ShipParams& params, const ShipSta
   if (seakeeping) dot.seakeeping = seakeeping_rates(waves, state, env.time_s, wave_phases);
   return dot;
 }
+
+/// Whether step_four() runs its four lanes on this processor (GCC on x86-64 with AVX2), for the
+/// tests and the benchmark to say which code they ran.
+bool four_lanes_available();
+
+/// step_four()'s four lanes alone: true where they stepped the four ships (four different ships
+/// that the lanes can step, on a processor with AVX2); false, with every ship as it was,
+/// otherwise.
+bool step_in_four_lanes(const ShipParams& params, const std::array<ShipStep, 4>& ships,
+                        double dt_s);
 
 /// step() as compiled for the x86-64 baseline (SSE2), whatever the processor: the code that
 /// step() runs where there is no AVX2 (integrators.cpp), for the tests that check that both give

@@ -26,7 +26,8 @@ struct LaneSeakeepingState {
 
 /// The seakeeping state type for double (SeakeepingState) and for Lanes2.
 template <class T>
-using SeakeepingOf = std::conditional_t<kLanes<T>, LaneSeakeepingState, SeakeepingState>;
+using SeakeepingOf =
+    std::conditional_t<std::is_same_v<T, Lanes2>, LaneSeakeepingState, SeakeepingState>;
 
 /// Two ships' SeakeepingStates, one per lane.
 inline LaneSeakeepingState zip(const SeakeepingState& a, const SeakeepingState& b) {

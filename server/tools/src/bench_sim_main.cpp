@@ -110,45 +110,57 @@ Spread steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
   });
 }
 
-/// Vessel-steps per second of step_pair(): two ships of the same parameters side by side, with
-/// the rudder 20 deg to either side, best and worst placement; `lanes` gets the share of the
-/// pair's steps that ran in the vector lanes.
-Spread pair_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
-                             const sim::WaveField& waves, double speed_mps, bool gusts,
-                             double& lanes, double& sink) {
+/// Vessel-steps per second of step_pair() (`ships` 2) or step_four() (`ships` 4): ships of the
+/// same parameters side by side, with the rudder 20 deg to either side by turns, best and worst
+/// placement; `lanes` gets the share of the ship-steps that ran in the vector lanes.
+Spread lanes_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample& env,
+                              const sim::WaveField& waves, double speed_mps, bool gusts,
+                              std::size_t ships, double& lanes, double& sink) {
   const GustTable wind_mps = gust_table(env.wind_speed_mps, gusts);
   return over_placements([&]() __attribute__((noinline)) {
-    sim::ShipState state[2];
-    sim::ShipControls controls[2];
-    for (int i = 0; i < 2; ++i) {
+    constexpr std::size_t kMost = 4;
+    sim::ShipState state[kMost];
+    sim::ShipControls controls[kMost];
+    tools::WaveForcing forcing[kMost] = {
+        tools::WaveForcing(ship, waves), tools::WaveForcing(ship, waves),
+        tools::WaveForcing(ship, waves), tools::WaveForcing(ship, waves)};
+    sim::EnvSample envs[kMost];
+    for (std::size_t i = 0; i < kMost; ++i) {
       state[i].u_mps = speed_mps;
       state[i].n_rps = sim::self_propulsion_rps(ship, speed_mps, env);
       state[i].pitch_ratio = ship.propeller.design_pitch_ratio;
       controls[i].rps_order = state[i].n_rps;
       controls[i].pitch_ratio_order = ship.propeller.design_pitch_ratio;
-      controls[i].rudder_order_rad = deg_to_rad(i == 0 ? 20.0 : -20.0);
+      controls[i].rudder_order_rad = deg_to_rad(i % 2 == 0 ? 20.0 : -20.0);
+      envs[i] = env;
     }
-    tools::WaveForcing forcing_0(ship, waves);
-    tools::WaveForcing forcing_1(ship, waves);
-    sim::EnvSample env_0 = env;
-    sim::EnvSample env_1 = env;
     const double dt_s = 0.05;
-    const long pair_steps = kThroughputSteps / 2;
+    const long group_steps = kThroughputSteps / static_cast<long>(ships);
     long in_lanes = 0;
     const Clock::time_point start = Clock::now();
-    for (long k = 0; k < pair_steps; ++k) {
-      env_0.wind_speed_mps = wind_at(wind_mps, k);
-      env_1.wind_speed_mps = wind_at(wind_mps, k + 17);
-      forcing_0.prepare(env_0, state[0], static_cast<double>(k) * dt_s);
-      forcing_1.prepare(env_1, state[1], static_cast<double>(k) * dt_s);
-      if (sim::step_pair(ship, state[0], controls[0], env_0, state[1], controls[1], env_1,
-                         dt_s)) {
-        ++in_lanes;
+    for (long k = 0; k < group_steps; ++k) {
+      for (std::size_t i = 0; i < ships; ++i) {
+        envs[i].wind_speed_mps = wind_at(wind_mps, k + 17 * static_cast<long>(i));
+        forcing[i].prepare(envs[i], state[i], static_cast<double>(k) * dt_s);
+      }
+      if (ships == 2) {
+        if (sim::step_pair(ship, state[0], controls[0], envs[0], state[1], controls[1],
+                           envs[1], dt_s)) {
+          in_lanes += 2;
+        }
+      } else {
+        in_lanes += sim::step_four(ship,
+                                   {sim::ShipStep{state[0], controls[0], envs[0]},
+                                    sim::ShipStep{state[1], controls[1], envs[1]},
+                                    sim::ShipStep{state[2], controls[2], envs[2]},
+                                    sim::ShipStep{state[3], controls[3], envs[3]}},
+                                   dt_s);
       }
     }
-    const double rate = static_cast<double>(2 * pair_steps) / seconds_since(start);
-    lanes = static_cast<double>(in_lanes) / static_cast<double>(pair_steps);
-    sink += state[0].north_m + state[1].north_m;
+    const double ship_steps = static_cast<double>(group_steps) * static_cast<double>(ships);
+    const double rate = ship_steps / seconds_since(start);
+    lanes = static_cast<double>(in_lanes) / ship_steps;
+    for (std::size_t i = 0; i < ships; ++i) sink += state[i].north_m;
     return rate;
   });
 }
@@ -291,31 +303,42 @@ int main(int argc, char** argv) {
         "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
         "   (target >= %.0e)\n",
         calm_rate.best, calm_rate.worst, kTargetStepsPerSecond);
-    double lanes = 0.0;
-    const Spread pair_full_rate =
-        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, false, lanes, sink);
-    const double full_lanes = lanes;
-    const Spread pair_gust_rate =
-        pair_steps_per_second(kcs, full, wave, kcs_speed_mps, true, lanes, sink);
-    const double gust_lanes = lanes;
-    const Spread pair_calm_rate = pair_steps_per_second(kcs, sim::EnvSample{}, sim::calm_sea(),
-                                                        kcs_speed_mps, false, lanes, sink);
-    std::printf(
-        "two ships at a time, side by side (step_pair(), vector lanes; the same bits as step()):\n"
-        "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s (%.3g)"
-        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
-        pair_full_rate.best, pair_full_rate.worst, kTargetStepsPerSecond, 100.0 * full_lanes,
-        pair_full_rate.best / full_rate.best);
-    std::printf(
-        "  the same in gusts (the wind's speed new every step):  %.3g vessel-steps/s (%.3g)"
-        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
-        pair_gust_rate.best, pair_gust_rate.worst, kTargetStepsPerSecond, 100.0 * gust_lanes,
-        pair_gust_rate.best / gust_rate.best);
-    std::printf(
-        "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
-        "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
-        pair_calm_rate.best, pair_calm_rate.worst, kTargetStepsPerSecond, 100.0 * lanes,
-        pair_calm_rate.best / calm_rate.best);
+    for (const std::size_t group : {std::size_t{2}, std::size_t{4}}) {
+      double lanes = 0.0;
+      const Spread lanes_full_rate =
+          lanes_steps_per_second(kcs, full, wave, kcs_speed_mps, false, group, lanes, sink);
+      const double full_lanes = lanes;
+      const Spread lanes_gust_rate =
+          lanes_steps_per_second(kcs, full, wave, kcs_speed_mps, true, group, lanes, sink);
+      const double gust_lanes = lanes;
+      const Spread lanes_calm_rate = lanes_steps_per_second(
+          kcs, sim::EnvSample{}, sim::calm_sea(), kcs_speed_mps, false, group, lanes, sink);
+      if (group == 2) {
+        std::printf("two ships at a time, side by side (step_pair(), vector lanes; the same bits "
+                    "as step()):\n");
+      } else {
+        std::printf("four ships at a time, side by side (step_four(), %s; the same bits as "
+                    "step()):\n",
+                    sim::detail::four_lanes_available()
+                        ? "four AVX2 lanes"
+                        : "no AVX2 here: two pairs by step_pair()");
+      }
+      std::printf(
+          "  wind, current, shallow water (h/T 1.5), regular waves: %.3g vessel-steps/s (%.3g)"
+          "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+          lanes_full_rate.best, lanes_full_rate.worst, kTargetStepsPerSecond,
+          100.0 * full_lanes, lanes_full_rate.best / full_rate.best);
+      std::printf(
+          "  the same in gusts (the wind's speed new every step):  %.3g vessel-steps/s (%.3g)"
+          "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+          lanes_gust_rate.best, lanes_gust_rate.worst, kTargetStepsPerSecond,
+          100.0 * gust_lanes, lanes_gust_rate.best / gust_rate.best);
+      std::printf(
+          "  calm deep water:                                      %.3g vessel-steps/s (%.3g)"
+          "   (target >= %.0e; %.0f %% in the lanes; best %.2f times step()'s best)\n",
+          lanes_calm_rate.best, lanes_calm_rate.worst, kTargetStepsPerSecond, 100.0 * lanes,
+          lanes_calm_rate.best / calm_rate.best);
+    }
     const Spread t = trial_times_ms(kvlcc2, sink);
     std::printf("%s turning trial, %.0f deg rudder, %.0f s at dt %.2f s (%ld RK4 steps):\n",
                 kvlcc2.name.c_str(), kTrialRudder_deg, kTrialDuration_s, kTrialDt_s,

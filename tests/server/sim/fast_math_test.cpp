@@ -33,6 +33,17 @@ TEST_CASE("fast_asin stays within its stated error of std::asin on the whole dom
   CHECK(worst_rad <= kAsinMaxError_rad);
 }
 
+TEST_CASE("sin_cos_increment stays within its stated error of std::sin and std::cos") {
+  double worst = 0.0;
+  for (int i = 0; i < kGridPoints; ++i) {
+    const double h = kIncrementLimit_rad * (-1.0 + 2.0 * static_cast<double>(i) / (kGridPoints - 1));
+    const SinCos d = sin_cos_increment(h);
+    worst = std::max({worst, std::abs(d.sin - std::sin(h)), std::abs(d.cos - std::cos(h))});
+  }
+  MESSAGE("largest difference " << worst << " for |h| <= " << kIncrementLimit_rad << " rad");
+  CHECK(worst <= kIncrementMaxError);
+}
+
 TEST_CASE("fast_asin is odd and exact at zero, so mirrored motions stay mirrored") {
   CHECK(fast_asin(0.0) == 0.0);
   for (int i = 1; i <= 1000; ++i) {

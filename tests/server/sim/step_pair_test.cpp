@@ -1,8 +1,9 @@
-// step_pair(): two ships in the lanes of a vector register give the same bits as two step()s;
-// and step()'s AVX2 code gives the bits of its x86-64 baseline code.
+// step_pair() and step_four(): two or four ships in the lanes of a vector register give the same
+// bits as step() of each; and step()'s AVX2 code gives the bits of its x86-64 baseline code.
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -90,6 +91,49 @@ int run_pair(const ShipParams& ship, Lane a, Lane b, int steps, double dt_s,
     alone_b.env.time_s += dt_s;
   }
   return lanes;
+}
+
+// runs `steps` steps of four ships by step_four() and, beside it, of copies by four step()s,
+// comparing all bits after every step; returns how many ship-steps the lanes took (or -1 at the
+// first difference, which it reports). `change` may change a ship's orders or surroundings
+// (the ship's index, the step's) before a step.
+// `stepper`: step_four(), or the four lanes alone (four_lanes_only()).
+using FourStepper = int (*)(const ShipParams&, const std::array<ShipStep, 4>&, double);
+int run_four(const ShipParams& ship, std::array<Lane, 4> four, int steps, double dt_s,
+             void (*change)(int, int, Lane&) = nullptr, FourStepper stepper = step_four) {
+  std::array<Lane, 4> alone = four;
+  int lanes = 0;
+  for (int i = 0; i < steps; ++i) {
+    for (int s = 0; s < 4; ++s) {
+      if (change == nullptr) continue;
+      change(s, i, four[static_cast<std::size_t>(s)]);
+      change(s, i, alone[static_cast<std::size_t>(s)]);
+    }
+    lanes += stepper(ship,
+                       {ShipStep{four[0].state, four[0].controls, four[0].env},
+                        ShipStep{four[1].state, four[1].controls, four[1].env},
+                        ShipStep{four[2].state, four[2].controls, four[2].env},
+                        ShipStep{four[3].state, four[3].controls, four[3].env}},
+                       dt_s);
+    for (std::size_t s = 0; s < 4; ++s) {
+      step(ship, alone[s].state, alone[s].controls, alone[s].env, dt_s, Integrator::rk4);
+      const std::string diff = first_difference(four[s].state, alone[s].state);
+      if (!diff.empty()) {
+        FAIL_CHECK("step " << i << ": ship " << s << " differs in '" << diff << "'");
+        return -1;
+      }
+      four[s].env.time_s += dt_s;
+      alone[s].env.time_s += dt_s;
+    }
+  }
+  return lanes;
+}
+
+// detail::step_in_four_lanes(), and step() of each ship where the lanes did not step them: 4 or 0
+int four_lanes_only(const ShipParams& ship, const std::array<ShipStep, 4>& four, double dt_s) {
+  if (detail::step_in_four_lanes(ship, four, dt_s)) return 4;
+  for (const ShipStep& s : four) step(ship, s.state, s.controls, s.env, dt_s, Integrator::rk4);
+  return 0;
 }
 
 // a ship at `speed_mps` with its self-propulsion shaft, putting the rudder over to rudder_deg
@@ -281,6 +325,84 @@ TEST_CASE("ships in gusts, a changing current and changing depths step as if the
   }
   // calm air on one ship sends the pair to step() (see lanes.hpp); the rest runs in the lanes
   CHECK(lanes > 500);
+}
+
+TEST_CASE("step_four gives the bits of four step calls, in four lanes, for every ship") {
+  // four lanes where the processor has AVX2, else two pairs: the same bits either way
+  const bool four_lanes = detail::four_lanes_available();
+  MESSAGE("step_four() runs " << std::string(four_lanes ? "four lanes" : "two pairs") << " here");
+  const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
+  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
+                           "pilot_boat.json"}) {
+    const std::string ship_file = file;
+    CAPTURE(ship_file);
+    const ShipParams ship = load_ship(file);
+    const double speed_mps = ship_file == "kvlcc2_model.json" ? 1.179 : 5.0;
+    const SeakeepingExcitation regular = seakeeping_excitation(
+        ship.seakeeping, regular_wave(1.0, 9.0, 0.5, 0.0), speed_mps, 0.3);
+    const SeakeepingExcitation irregular_a =
+        seakeeping_excitation(ship.seakeeping, sea, speed_mps, 0.0);
+    const SeakeepingExcitation irregular_b =
+        seakeeping_excitation(ship.seakeeping, sea, 0.8 * speed_mps, 0.5);
+    // four ships in four surroundings: calm deep water; wind, current and shallow water in a
+    // regular wave; two in an irregular sea, one of them in calm air
+    std::array<Lane, 4> four = {
+        turning(ship, speed_mps, 20.0, calm_water(ship)),
+        turning(ship, speed_mps, -35.0, windy_shallow(ship, 25.0, 60.0, 1.5)),
+        turning(ship, 0.8 * speed_mps, 10.0, windy_shallow(ship, 10.0, 300.0, 3.0)),
+        turning(ship, speed_mps, -5.0, calm_water(ship))};
+    four[1].env.wave_excitation = &regular;
+    four[2].env.wave_excitation = &irregular_a;
+    four[3].env.wave_excitation = &irregular_b;
+    // in the lanes at every step, by step_four() and by the four lanes alone (which have
+    // nothing to run where the processor has no AVX2)
+    CHECK(run_four(ship, four, 1000, 0.05) == 4 * 1000);
+    CHECK(run_four(ship, four, 1000, 0.05, nullptr, four_lanes_only) == (four_lanes ? 4000 : 0));
+  }
+}
+
+TEST_CASE("step_four leaves to step_pair and step what the four lanes do not carry, with the same bits") {
+  const ShipParams ship = load_ship("kcs.json");
+  const EnvSample windy = windy_shallow(ship, 20.0, 90.0, 2.0);
+  const std::array<Lane, 4> four = {turning(ship, 6.0, 20.0, windy), turning(ship, 5.0, -20.0, windy),
+                                    turning(ship, 4.0, 10.0, windy), turning(ship, 6.0, 0.0, windy)};
+  SUBCASE("a tug's push on one ship: its pair by step(), the other pair in its lanes") {
+    const auto push = [](int s, int i, Lane& lane) {
+      lane.controls.point_force_count = s == 2 && i >= 100 ? 1 : 0;
+      lane.controls.point_forces[0] = {-80.0, 16.0, 0.0, -2e5};
+    };
+    CHECK(run_four(ship, four, 300, 0.1, push) == 4 * 100 + 2 * 200);
+    if (detail::four_lanes_available()) {
+      CHECK(run_four(ship, four, 300, 0.1, push, four_lanes_only) == 4 * 100);
+    }
+  }
+  SUBCASE("a crash stop: the lanes until the shaft reverses") {
+    const auto stop = [](int s, int i, Lane& lane) {
+      if (s == 3 && i == 0) lane.controls.rps_order = -lane.controls.rps_order;
+    };
+    const int lanes = run_four(ship, four, 3000, 0.1, stop);
+    CHECK(lanes > 2 * 3000);
+    CHECK(lanes < 4 * 3000);
+    if (detail::four_lanes_available()) {
+      const int alone = run_four(ship, four, 3000, 0.1, stop, four_lanes_only);
+      CHECK(alone > 0);
+      CHECK(alone < 4 * 3000);
+    }
+  }
+  SUBCASE("one ship twice: step()s in order") {
+    std::array<Lane, 4> same = four;
+    std::array<Lane, 4> alone = four;
+    CHECK(step_four(ship,
+                    {ShipStep{same[0].state, same[0].controls, same[0].env},
+                     ShipStep{same[1].state, same[1].controls, same[1].env},
+                     ShipStep{same[0].state, same[0].controls, same[0].env},
+                     ShipStep{same[3].state, same[3].controls, same[3].env}},
+                    0.1) == 0);
+    for (const std::size_t s : {0, 1, 0, 3}) {
+      step(ship, alone[s].state, alone[s].controls, alone[s].env, 0.1, Integrator::rk4);
+    }
+    for (const std::size_t s : {0, 1, 3}) CHECK(first_difference(same[s].state, alone[s].state).empty());
+  }
 }
 
 TEST_CASE("step runs its AVX2 code with the bits of the x86-64 baseline code, in every case") {

@@ -5,6 +5,8 @@
 /// exactly over the step by advance_actuators() first and interpolated linearly at the stages.
 /// No heap allocation, no global state: the same inputs give bit-identical results.
 
+#include <array>
+
 #include "lastmile/sim/ship_model.hpp"
 #include "lastmile/sim/ship_params.hpp"
 #include "lastmile/sim/ship_state.hpp"
@@ -44,5 +46,21 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
 bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
                const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
                const EnvSample& env_b, double dt_s);
+
+/// One ship's part of step_four(): its state, which the step moves on, and its controls and
+/// environment.
+struct ShipStep {
+  ShipState& state;
+  const ShipControls& controls;
+  const EnvSample& env;
+};
+
+/// Four RK4 step()s of four ships with the same parameters: the same result, bit for bit, as
+/// step(params, s.state, s.controls, s.env, dt_s, Integrator::rk4) of each, in order. On a
+/// processor with AVX2, where all four run as step_pair()'s lanes can, their stages run side by
+/// side in the four lanes of one vector register; otherwise (and where a stage meets what only
+/// step() handles) ships 0 and 1 and ships 2 and 3 go by step_pair(). Returns how many of the
+/// four were stepped in lanes (4, 2 or 0). (A ship more than once: step()s in order.)
+int step_four(const ShipParams& params, const std::array<ShipStep, 4>& ships, double dt_s);
 
 }  // namespace lastmile::sim
