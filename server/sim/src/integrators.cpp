@@ -620,6 +620,13 @@ template <std::size_t N>
   const detail::BasicStepEnvironment<Lanes<N>> step_env = detail::zip(step_envs_of);
   const std::array<const EnvSample*, N>& env_of = envs;
   const Lanes<N> wind_speed_mps = detail::gather(env_of, &EnvSample::wind_speed_mps);
+  // heave, pitch and roll move only in waves or while they decay (as in step())
+  bool sea_moves = false;
+  for (std::size_t i = 0; i < N; ++i) {
+    const SeakeepingExcitation* waves = envs[i]->wave_excitation;
+    sea_moves = sea_moves ||
+                !seakeeping_at_rest(waves != nullptr ? waves->count : 0, ships[i]->seakeeping);
+  }
   const LaneState<N> start = lane_state(starts_of);
   const LaneState<N> end = lane_state(ends_of);
   detail::BasicSinCos<Lanes<N>> start_heading;
@@ -678,7 +685,9 @@ template <std::size_t N>
   rk4_motion_sum(k, k1, k2, k3, k4);
   set_motion(state, start, k, dt_s);
   // heave, pitch and roll from the ships' states at the step's start, then the rest
-  step_lanes_seakeeping<N>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
+  if (sea_moves) {
+    step_lanes_seakeeping<N>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
+  }
   // back into the ships' states, as step() leaves them
   for (std::size_t lane = 0; lane < N; ++lane) {
     ShipState* ship = ships[lane];
