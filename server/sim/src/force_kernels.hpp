@@ -36,26 +36,6 @@ template <class T>
 template <class T>
 using WrenchOf = std::conditional_t<kLanes<T>, LaneWrench<T>, Wrench>;
 
-/// The lanes of field `field` of N ships' `S`s, ship i in lane i.
-template <class S, std::size_t N, std::size_t... I>
-[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
-                                              double S::*field, std::index_sequence<I...>) {
-  return Lanes<N>(ships[I]->*field...);
-}
-template <std::size_t N, class S>
-[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
-                                              double S::*field) {
-  return gather(ships, field, std::make_index_sequence<N>());
-}
-
-/// The members `member` of N ships' `S`s, for gather() of their fields.
-template <std::size_t N, class S, class M>
-[[gnu::always_inline]] inline std::array<const M*, N> members(const std::array<const S*, N>& ships, M S::*member) {
-  std::array<const M*, N> out;
-  for (std::size_t lane = 0; lane < N; ++lane) out[lane] = &(ships[lane]->*member);
-  return out;
-}
-
 /// Below this speed [m/s] the drift angle and r' are taken as zero.
 inline constexpr double kInflowRestSpeed_mps = 1e-9;
 /// Below this speed [m/s] (and yaw-rate speed r L) the hull force is taken as zero.

@@ -453,7 +453,6 @@ class LaneSeakeeping {
   const EnvSample& env_;
   const SeakeepingExcitation& waves_;
   const SeakeepingState start_;  // at the step's start
-  friend class PairSeakeeping;
   const double start_north_m_;
   const double start_east_m_;
   const double anchor_north_m_;
@@ -468,105 +467,128 @@ class LaneSeakeeping {
   SeakeepingState k_[4];  // the stages' rates
 };
 
-// The heave, pitch and roll of both ships of a pair: in the lanes where both are in waves of
-// as many terms (the same sea), else each ship's by LaneSeakeeping. Their rates at each stage
-// do not feed back into the lanes' motion, so they run beside it.
-class PairSeakeeping {
- public:
-  PairSeakeeping(const ShipParams& params, const ShipState& a, const EnvSample& env_a,
-                 const ShipState& b, const EnvSample& env_b, double dt_s)
-      : a_(params, a, env_a, dt_s), b_(params, b, env_b, dt_s) {
-    lanes_ = a_.moving_ && b_.moving_ && a_.in_waves_ && b_.in_waves_ &&
-             env_a.wave_excitation->count == env_b.wave_excitation->count;
-    if (!lanes_) return;
-    const std::size_t count = env_a.wave_excitation->count;
-    for (std::size_t i = 0; i < count; ++i) {
-      start_phases_.cos[i] = {a_.start_phases_.cos[i], b_.start_phases_.cos[i]};
-      start_phases_.sin[i] = {a_.start_phases_.sin[i], b_.start_phases_.sin[i]};
-    }
-    start_ = detail::zip(a_.start_, b_.start_);
-    state_ = start_;
-    start_north_m_ = {a_.start_north_m_, b_.start_north_m_};
-    start_east_m_ = {a_.start_east_m_, b_.start_east_m_};
-    start_time_s_ = {env_a.time_s, env_b.time_s};
-    mid_time_s_ = start_time_s_ + 0.5 * dt_s;
-    end_time_s_ = start_time_s_ + dt_s;
-  }
-
-  // RK4 stage `stage` (0 to 3) with the midship points at north_m, east_m: its rates and (but
-  // for the last stage) the next stage's state
-  [[gnu::always_inline]] void stage(int stage, Lanes2 north_m, Lanes2 east_m, double dt_s) {
-    if (!lanes_) {
-      a_.stage(stage, north_m[0], east_m[0], dt_s);
-      b_.stage(stage, north_m[1], east_m[1], dt_s);
-      return;
-    }
-    const detail::TwoExcitations waves{a_.waves_, b_.waves_};
-    const detail::LaneWavePhases* phases = &start_phases_;
-    if (stage != 0) {
-      const Lanes2 time_s = stage == 3 ? end_time_s_ : mid_time_s_;
-      detail::advance_phases(waves, start_phases_.cos, start_phases_.sin,
-                             north_m - start_north_m_, east_m - start_east_m_,
-                             time_s - start_time_s_, stage_phases_.cos, stage_phases_.sin);
-      phases = &stage_phases_;
-    }
-    k_[stage] = detail::seakeeping_rates_at<Lanes2>(waves, state_, phases->cos, phases->sin);
-    if (stage < 3) set_seakeeping(state_, start_, k_[stage], stage < 2 ? 0.5 * dt_s : dt_s);
-  }
-
-  // the step's end into ships a and b, as step() leaves them
-  void finish(double dt_s, ShipState& a, ShipState& b) {
-    if (!lanes_) {
-      a_.finish(dt_s, a);
-      b_.finish(dt_s, b);
-      return;
-    }
-    detail::LaneSeakeepingState end;
-    set_seakeeping(end, start_, rk4_sum(k_[0], k_[1], k_[2], k_[3]), dt_s);
-    a.seakeeping = detail::lane_of(end, 0);
-    b.seakeeping = detail::lane_of(end, 1);
-    a_.finish_anchor(dt_s, a);
-    b_.finish_anchor(dt_s, b);
-  }
-
- private:
-  LaneSeakeeping a_;
-  LaneSeakeeping b_;
-  bool lanes_ = false;
-  detail::LaneSeakeepingState start_;
-  detail::LaneSeakeepingState state_;
-  Lanes2 start_north_m_;
-  Lanes2 start_east_m_;
-  Lanes2 start_time_s_;
-  Lanes2 mid_time_s_;
-  Lanes2 end_time_s_;
-  detail::LaneWavePhases start_phases_;
-  detail::LaneWavePhases stage_phases_;
-  detail::LaneSeakeepingState k_[4];
-};
-
-// The heave, pitch and roll of N ships over a step that the lanes took, two at a time by
-// PairSeakeeping (ships 0 and 1, 2 and 3, ...), from the midship points of the lanes' four
-// RK4 stages. They do not couple into the lanes' motion, so they run after it, in a function of
-// their own: called at each stage from within the lanes, they would make the lanes keep their
-// registers in memory across the calls, and share their stack frame. `ships` still hold the
-// step's start; their heave, pitch and roll (and the anchor's place) come out as step() leaves
-// them.
+// N doubles as lanes
+template <std::size_t N, std::size_t... I>
+[[gnu::always_inline]] inline Lanes<N> values(const std::array<const double*, N>& x,
+                                              std::index_sequence<I...>) {
+  return Lanes<N>(*x[I]...);
+}
+// N doubles side by side as lanes
 template <std::size_t N>
-[[gnu::noinline]] void step_lanes_seakeeping(const ShipParams& params,
-                                             const std::array<ShipState*, N>& ships,
-                                             const std::array<const EnvSample*, N>& envs,
-                                             double dt_s, const double (&stage_north_m)[4][N],
-                                             const double (&stage_east_m)[4][N]) {
-  for (std::size_t p = 0; p < N; p += 2) {
-    PairSeakeeping sea(params, *ships[p], *envs[p], *ships[p + 1], *envs[p + 1], dt_s);
-    for (int stage = 0; stage < 4; ++stage) {
-      const auto k = static_cast<std::size_t>(stage);
-      sea.stage(stage, Lanes2(stage_north_m[k][p], stage_north_m[k][p + 1]),
-                Lanes2(stage_east_m[k][p], stage_east_m[k][p + 1]), dt_s);
-    }
-    sea.finish(dt_s, *ships[p], *ships[p + 1]);
+[[gnu::always_inline]] inline Lanes<N> load(const double (&x)[N]) {
+  Lanes<N> out;
+  std::memcpy(&out.raw, x, sizeof(x));
+  return out;
+}
+
+// The heave, pitch and roll of N ships over a step that the lanes took, from the midship
+// points of the lanes' four RK4 stages: in the lanes where all are in waves of as many terms
+// (the same sea), else each ship's by LaneSeakeeping. They do not couple into the lanes'
+// motion, so they run after it, in a function of their own (step_lanes_seakeeping()): called at
+// each stage from within the lanes, they would make the lanes keep their registers in memory
+// across the calls, and share their stack frame. `ships` still hold the step's start; their
+// heave, pitch and roll (and the anchor's place) come out as step() leaves them.
+template <std::size_t N>
+[[gnu::always_inline]] inline void lanes_seakeeping(const ShipParams& params,
+                                                    const std::array<ShipState*, N>& ships,
+                                                    const std::array<const EnvSample*, N>& envs,
+                                                    double dt_s,
+                                                    const double (&stage_north_m)[4][N],
+                                                    const double (&stage_east_m)[4][N]) {
+  std::array<const SeakeepingExcitation*, N> waves;
+  bool lanes = true;
+  for (std::size_t i = 0; i < N; ++i) {
+    waves[i] = envs[i]->wave_excitation;
+    lanes = lanes && waves[i] != nullptr && waves[i]->count > 0 &&
+            waves[i]->count == waves[0]->count;
   }
+  if (!lanes) {
+    for (std::size_t i = 0; i < N; ++i) {
+      LaneSeakeeping one(params, *ships[i], *envs[i], dt_s);
+      for (int stage = 0; stage < 4; ++stage) {
+        const auto at = static_cast<std::size_t>(stage);
+        one.stage(stage, stage_north_m[at][i], stage_east_m[at][i], dt_s);
+      }
+      one.finish(dt_s, *ships[i]);
+    }
+    return;
+  }
+  const detail::LaneExcitations<N> excitation{waves};
+  const std::size_t count = waves[0]->count;
+  // each ship's phases at the step's start (one sine and cosine per term), then on the lanes
+  WavePhases phases_of[N];
+  for (std::size_t i = 0; i < N; ++i) {
+    wave_phases(*waves[i], ships[i]->north_m, ships[i]->east_m, envs[i]->time_s, phases_of[i]);
+  }
+  detail::LaneWavePhases<N> start_phases;
+  detail::LaneWavePhases<N> stage_phases;
+  for (std::size_t t = 0; t < count; ++t) {
+    std::array<const double*, N> cos_of;
+    std::array<const double*, N> sin_of;
+    for (std::size_t i = 0; i < N; ++i) {
+      cos_of[i] = &phases_of[i].cos[t];
+      sin_of[i] = &phases_of[i].sin[t];
+    }
+    start_phases.cos[t] = values(cos_of, std::make_index_sequence<N>());
+    start_phases.sin[t] = values(sin_of, std::make_index_sequence<N>());
+  }
+  std::array<const ShipState*, N> starts;
+  std::array<const SeakeepingState*, N> motions;
+  for (std::size_t i = 0; i < N; ++i) {
+    starts[i] = ships[i];
+    motions[i] = &ships[i]->seakeeping;
+  }
+  using LaneMotion = detail::LaneSeakeepingState<Lanes<N>>;
+  const LaneMotion start = detail::zip(motions);
+  LaneMotion state = start;
+  const Lanes<N> start_north_m = detail::gather(starts, &ShipState::north_m);
+  const Lanes<N> start_east_m = detail::gather(starts, &ShipState::east_m);
+  const Lanes<N> start_time_s = detail::gather(envs, &EnvSample::time_s);
+  const Lanes<N> mid_time_s = start_time_s + 0.5 * dt_s;
+  const Lanes<N> end_time_s = start_time_s + dt_s;
+  LaneMotion k[4];
+  for (int stage = 0; stage < 4; ++stage) {
+    const auto at = static_cast<std::size_t>(stage);
+    const detail::LaneWavePhases<N>* phases = &start_phases;
+    if (stage != 0) {
+      const Lanes<N> time_s = stage == 3 ? end_time_s : mid_time_s;
+      detail::advance_phases(excitation, start_phases.cos, start_phases.sin,
+                             load(stage_north_m[at]) - start_north_m,
+                             load(stage_east_m[at]) - start_east_m, time_s - start_time_s,
+                             stage_phases.cos, stage_phases.sin);
+      phases = &stage_phases;
+    }
+    k[at] = detail::seakeeping_rates_at<Lanes<N>>(excitation, state, phases->cos, phases->sin);
+    if (stage < 3) set_seakeeping(state, start, k[at], stage < 2 ? 0.5 * dt_s : dt_s);
+  }
+  LaneMotion end;
+  set_seakeeping(end, start, rk4_sum(k[0], k[1], k[2], k[3]), dt_s);
+  // the anchor's place moved on by dt_s times its zero rates, as step() does
+  const double still = dt_s * rk4_weighted(0.0, 0.0, 0.0, 0.0);
+  for (std::size_t i = 0; i < N; ++i) {
+    ships[i]->seakeeping = detail::lane_of(end, i);
+    ships[i]->anchor_north_m = ships[i]->anchor_north_m + still;
+    ships[i]->anchor_east_m = ships[i]->anchor_east_m + still;
+  }
+}
+
+// lanes_seakeeping() of a pair, and of four ships (in four AVX2 lanes, where step_four() runs)
+[[gnu::noinline]] void step_lanes_seakeeping(const ShipParams& params,
+                                             const std::array<ShipState*, 2>& ships,
+                                             const std::array<const EnvSample*, 2>& envs,
+                                             double dt_s, const double (&stage_north_m)[4][2],
+                                             const double (&stage_east_m)[4][2]) {
+  lanes_seakeeping<2>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
+}
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target("avx2")))
+#endif
+[[gnu::noinline]] void step_lanes_seakeeping(const ShipParams& params,
+                                             const std::array<ShipState*, 4>& ships,
+                                             const std::array<const EnvSample*, 4>& envs,
+                                             double dt_s, const double (&stage_north_m)[4][4],
+                                             const double (&stage_east_m)[4][4]) {
+  lanes_seakeeping<4>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
 }
 
 // pointers to the elements of `a`
@@ -686,7 +708,7 @@ template <std::size_t N>
   set_motion(state, start, k, dt_s);
   // heave, pitch and roll from the ships' states at the step's start, then the rest
   if (sea_moves) {
-    step_lanes_seakeeping<N>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
+    step_lanes_seakeeping(params, ships, envs, dt_s, stage_north_m, stage_east_m);
   }
   // back into the ships' states, as step() leaves them
   for (std::size_t lane = 0; lane < N; ++lane) {

@@ -11,6 +11,7 @@
 /// (LaneFallback), whose caller then steps the ships with the scalar code instead.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -114,6 +115,27 @@ inline constexpr bool kLanes<Lanes<N>> = true;
 /// Four lanes from two halves.
 [[gnu::always_inline]] inline Lanes4 join(Lanes2 low, Lanes2 high) {
   return Lanes4(__builtin_shufflevector(low.raw, high.raw, 0, 1, 2, 3));
+}
+
+/// The lanes of field `field` of N ships' `S`s, ship i in lane i.
+template <class S, std::size_t N, std::size_t... I>
+[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
+                                              double S::*field, std::index_sequence<I...>) {
+  return Lanes<N>(ships[I]->*field...);
+}
+template <std::size_t N, class S>
+[[gnu::always_inline]] inline Lanes<N> gather(const std::array<const S*, N>& ships,
+                                              double S::*field) {
+  return gather(ships, field, std::make_index_sequence<N>());
+}
+
+/// The members `member` of N ships' `S`s, for gather() of their fields.
+template <std::size_t N, class S, class M>
+[[gnu::always_inline]] inline std::array<const M*, N> members(
+    const std::array<const S*, N>& ships, M S::*member) {
+  std::array<const M*, N> out;
+  for (std::size_t lane = 0; lane < N; ++lane) out[lane] = &(ships[lane]->*member);
+  return out;
 }
 
 /// a where m, else b.

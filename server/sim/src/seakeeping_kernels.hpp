@@ -1,10 +1,11 @@
 #pragma once
 /// \file seakeeping_kernels.hpp
 /// Internal: the wave phases and the heave, pitch and roll rates of seakeeping.hpp written once
-/// for one ship (double, one SeakeepingExcitation) and for two side by side (Lanes2, two
+/// for one ship (double, one SeakeepingExcitation) and for several side by side (the lanes,
 /// excitations with the same number of terms), as the force kernels are (lanes.hpp). The public
-/// functions of seakeeping.hpp call the double forms; step_pair() the lanes'.
+/// functions of seakeeping.hpp call the double forms; step_pair() and step_four() the lanes'.
 
+#include <array>
 #include <cstddef>
 #include <type_traits>
 
@@ -15,36 +16,42 @@
 namespace lastmile::sim::detail {
 
 /// Heave, pitch and roll on each lane (see SeakeepingState).
+template <class T>
 struct LaneSeakeepingState {
-  Lanes2 z_m = 0.0;
-  Lanes2 w_mps = 0.0;
-  Lanes2 phi_rad = 0.0;
-  Lanes2 p_radps = 0.0;
-  Lanes2 theta_rad = 0.0;
-  Lanes2 q_radps = 0.0;
+  T z_m = 0.0;
+  T w_mps = 0.0;
+  T phi_rad = 0.0;
+  T p_radps = 0.0;
+  T theta_rad = 0.0;
+  T q_radps = 0.0;
 };
 
-/// The seakeeping state type for double (SeakeepingState) and for Lanes2.
+/// The seakeeping state type for double (SeakeepingState) and for the lanes.
 template <class T>
-using SeakeepingOf =
-    std::conditional_t<std::is_same_v<T, Lanes2>, LaneSeakeepingState, SeakeepingState>;
+using SeakeepingOf = std::conditional_t<kLanes<T>, LaneSeakeepingState<T>, SeakeepingState>;
 
-/// Two ships' SeakeepingStates, one per lane.
-inline LaneSeakeepingState zip(const SeakeepingState& a, const SeakeepingState& b) {
-  return {{a.z_m, b.z_m},         {a.w_mps, b.w_mps},         {a.phi_rad, b.phi_rad},
-          {a.p_radps, b.p_radps}, {a.theta_rad, b.theta_rad}, {a.q_radps, b.q_radps}};
+/// N ships' SeakeepingStates, ship i in lane i.
+template <std::size_t N>
+[[gnu::always_inline]] inline LaneSeakeepingState<Lanes<N>> zip(
+    const std::array<const SeakeepingState*, N>& s) {
+  using S = SeakeepingState;
+  return {gather(s, &S::z_m),     gather(s, &S::w_mps),     gather(s, &S::phi_rad),
+          gather(s, &S::p_radps), gather(s, &S::theta_rad), gather(s, &S::q_radps)};
 }
 
 /// Lane `lane` of a LaneSeakeepingState.
-inline SeakeepingState lane_of(const LaneSeakeepingState& s, int lane) {
+template <class T>
+[[gnu::always_inline]] inline SeakeepingState lane_of(const LaneSeakeepingState<T>& s,
+                                                      std::size_t lane) {
   return {s.z_m[lane],     s.w_mps[lane],     s.phi_rad[lane],
           s.p_radps[lane], s.theta_rad[lane], s.q_radps[lane]};
 }
 
 /// The cosines and sines of each term's phase, on each lane (see WavePhases).
+template <std::size_t N>
 struct LaneWavePhases {
-  Lanes2 cos[kMaxWaveComponents];
-  Lanes2 sin[kMaxWaveComponents];
+  Lanes<N> cos[kMaxWaveComponents];
+  Lanes<N> sin[kMaxWaveComponents];
 };
 
 /// One ship's excitation, term by term, for the kernels below.
@@ -61,18 +68,20 @@ struct OneExcitation {
   }
 };
 
-/// Two ships' excitations with the same number of terms, one per lane.
-struct TwoExcitations {
-  const SeakeepingExcitation& a;
-  const SeakeepingExcitation& b;
-  [[gnu::always_inline]] std::size_t count() const { return a.count; }
-  [[gnu::always_inline]] Lanes2 term(std::size_t i,
-                                     double SeakeepingExcitation::Term::*field) const {
-    return {a.terms[i].*field, b.terms[i].*field};
+/// N ships' excitations with the same number of terms, ship i in lane i.
+template <std::size_t N>
+struct LaneExcitations {
+  std::array<const SeakeepingExcitation*, N> e;
+  [[gnu::always_inline]] std::size_t count() const { return e[0]->count; }
+  [[gnu::always_inline]] Lanes<N> term(std::size_t i,
+                                       double SeakeepingExcitation::Term::*field) const {
+    std::array<const SeakeepingExcitation::Term*, N> terms;
+    for (std::size_t lane = 0; lane < N; ++lane) terms[lane] = &e[lane]->terms[i];
+    return gather(terms, field);
   }
-  [[gnu::always_inline]] Lanes2 oscillator(SeakeepingOscillator SeakeepingExcitation::*which,
-                                           double SeakeepingOscillator::*field) const {
-    return {(a.*which).*field, (b.*which).*field};
+  [[gnu::always_inline]] Lanes<N> oscillator(SeakeepingOscillator SeakeepingExcitation::*which,
+                                             double SeakeepingOscillator::*field) const {
+    return gather(members(e, which), field);
   }
 };
 

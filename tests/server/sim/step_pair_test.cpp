@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <thread>
 
@@ -99,8 +100,9 @@ int run_pair(const ShipParams& ship, Lane a, Lane b, int steps, double dt_s,
 // (the ship's index, the step's) before a step.
 // `stepper`: step_four(), or the four lanes alone (four_lanes_only()).
 using FourStepper = int (*)(const ShipParams&, const std::array<ShipStep, 4>&, double);
+using FourChange = std::function<void(int, int, Lane&)>;
 int run_four(const ShipParams& ship, std::array<Lane, 4> four, int steps, double dt_s,
-             void (*change)(int, int, Lane&) = nullptr, FourStepper stepper = step_four) {
+             const FourChange& change = nullptr, FourStepper stepper = step_four) {
   std::array<Lane, 4> alone = four;
   int lanes = 0;
   for (int i = 0; i < steps; ++i) {
@@ -359,6 +361,38 @@ TEST_CASE("step_four gives the bits of four step calls, in four lanes, for every
     CHECK(run_four(ship, four, 1000, 0.05) == 4 * 1000);
     CHECK(run_four(ship, four, 1000, 0.05, nullptr, four_lanes_only) == (four_lanes ? 4000 : 0));
   }
+}
+
+TEST_CASE("step_four steps heave, pitch and roll in four lanes where all four are in the same sea") {
+  const ShipParams ship = load_ship("kcs.json");
+  const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
+  const WaveField swell = regular_wave(1.5, 12.0, 2.0, 0.0);
+  std::array<SeakeepingExcitation, 4> in_sea;
+  std::array<SeakeepingExcitation, 4> in_swell;
+  std::array<Lane, 4> four;
+  for (std::size_t s = 0; s < 4; ++s) {
+    const double speed_mps = 5.0 + 0.5 * static_cast<double>(s);
+    const double heading_rad = 0.4 * static_cast<double>(s);
+    in_sea[s] = seakeeping_excitation(ship.seakeeping, sea, speed_mps, heading_rad);
+    in_swell[s] = seakeeping_excitation(ship.seakeeping, swell, speed_mps, heading_rad);
+    four[s] = turning(ship, speed_mps, s % 2 == 0 ? 20.0 : -15.0,
+                      windy_shallow(ship, 10.0 + 5.0 * static_cast<double>(s), 45.0, 2.0));
+  }
+  // the same sea on all four, then a swell on two of them (terms of another number: each ship
+  // alone), then the swell on all four, then calm water with the motion decaying
+  const int lanes = run_four(ship, four, 800, 0.05, [&](int s, int i, Lane& lane) {
+    const auto at = static_cast<std::size_t>(s);
+    if (i < 200) {
+      lane.env.wave_excitation = &in_sea[at];
+    } else if (i < 400) {
+      lane.env.wave_excitation = s < 2 ? &in_swell[at] : &in_sea[at];
+    } else if (i < 600) {
+      lane.env.wave_excitation = &in_swell[at];
+    } else {
+      lane.env.wave_excitation = nullptr;
+    }
+  });
+  CHECK(lanes == 4 * 800);
 }
 
 TEST_CASE("step_four leaves to step_pair and step what the four lanes do not carry, with the same bits") {
