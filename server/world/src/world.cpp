@@ -1,6 +1,8 @@
 #include "lastmile/world/world.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "lastmile/sim/integrators.hpp"
 #include "lastmile/world/contact.hpp"
@@ -109,7 +111,7 @@ void World::reserve(std::size_t vessel_count) {
   before_.reserve(vessel_count);
   sweep_.reserve(vessel_count);
   moving_.reserve(vessel_count);
-  single_.reserve(vessel_count);
+  order_.reserve(vessel_count);
 }
 
 void World::step(WorldState& state, std::vector<Event>& out) {
@@ -181,36 +183,59 @@ void World::step_vessels(WorldState& state, std::vector<Event>& out) {
   }
 }
 
-// Every vessel of moving_ by one RK4 step: two vessels of the same ship model at a time by
-// sim::step_pair() (the same bits as one at a time; about three quarters of the model's time
-// in calm water or wind, nine tenths in waves), in vessel order, the rest one by one.
+// Every vessel of moving_ by one RK4 step: the vessels of one ship model four at a time by
+// sim::step_four(), then two by sim::step_pair(), the last one alone (the same bits as one at a
+// time; in calm water or wind about two thirds of the model's time in fours, three quarters in
+// pairs), the rest one by one.
 void World::step_models(WorldState& state) {
-  single_.clear();
-  pairs_last_step_ = 0;
-  for (std::size_t i = 0; i < moving_.size(); ++i) {
-    const sim::ShipParams* params = state.vessels[moving_[i].index].params.get();
-    std::size_t partner = single_.size();
-    for (std::size_t s = 0; pairs_ && s < single_.size(); ++s) {
-      if (state.vessels[moving_[single_[s]].index].params.get() == params) {
-        partner = s;
-        break;
-      }
-    }
-    if (partner == single_.size()) {
-      single_.push_back(i);
-      continue;
-    }
-    Moving& a = moving_[single_[partner]];
-    Moving& b = moving_[i];
-    single_.erase(single_.begin() + static_cast<std::ptrdiff_t>(partner));
-    sim::step_pair(*params, state.vessels[a.index].state, a.controls, a.env,
-                   state.vessels[b.index].state, b.controls, b.env, state.dt_s);
-    ++pairs_last_step_;
+  lanes_last_step_ = 0;
+  const auto params_of = [&](std::size_t m) {
+    return state.vessels[moving_[m].index].params.get();
+  };
+  // moving_'s entries by ship model, in vessel order within one (a vessel's step does not
+  // depend on the others', so the order changes no bits)
+  order_.clear();
+  for (std::size_t i = 0; i < moving_.size(); ++i) order_.push_back(i);
+  if (lanes_) {
+    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+      const std::uintptr_t pa = reinterpret_cast<std::uintptr_t>(params_of(a));
+      const std::uintptr_t pb = reinterpret_cast<std::uintptr_t>(params_of(b));
+      return pa != pb ? pa < pb : a < b;
+    });
   }
-  for (const std::size_t i : single_) {
-    Moving& m = moving_[i];
-    Vessel& vessel = state.vessels[m.index];
-    sim::step(*vessel.params, vessel.state, m.controls, m.env, state.dt_s, sim::Integrator::rk4);
+  const auto ship_step = [&](std::size_t m) {
+    Moving& entry = moving_[m];
+    return sim::ShipStep{state.vessels[entry.index].state, entry.controls, entry.env};
+  };
+  std::size_t next = 0;
+  while (next < order_.size()) {
+    const sim::ShipParams& params = *params_of(order_[next]);
+    std::size_t same = 1;
+    while (lanes_ && next + same < order_.size() && params_of(order_[next + same]) == &params) {
+      ++same;
+    }
+    for (; same >= 4; same -= 4, next += 4) {
+      lanes_last_step_ += static_cast<std::size_t>(sim::step_four(
+          params,
+          {ship_step(order_[next]), ship_step(order_[next + 1]), ship_step(order_[next + 2]),
+           ship_step(order_[next + 3])},
+          state.dt_s));
+    }
+    if (same >= 2) {
+      const sim::ShipStep a = ship_step(order_[next]);
+      const sim::ShipStep b = ship_step(order_[next + 1]);
+      if (sim::step_pair(params, a.state, a.controls, a.env, b.state, b.controls, b.env,
+                         state.dt_s)) {
+        lanes_last_step_ += 2;
+      }
+      same -= 2;
+      next += 2;
+    }
+    if (same == 1) {
+      const sim::ShipStep one = ship_step(order_[next]);
+      sim::step(params, one.state, one.controls, one.env, state.dt_s, sim::Integrator::rk4);
+      ++next;
+    }
   }
 }
 

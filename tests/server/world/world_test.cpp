@@ -69,12 +69,14 @@ TEST_CASE("two runs of the same world are bit-identical, and a copy is a save") 
   CHECK(first.vessels[0].state.north_m != busy_world().vessels[0].state.north_m);
 }
 
-TEST_CASE("ships of one model, stepped two at a time, move as each would alone") {
-  // three KCS and a tug on their routes in wind and waves, far apart; each also alone in a
-  // world of its own with the same weather (the world steps ships of one model in pairs)
+TEST_CASE("ships of one model, stepped four and two at a time, move as each would alone") {
+  // seven KCS and a tug on their routes in wind and waves, far apart; each also alone in a
+  // world of its own with the same weather (the world steps ships of one model in fours and
+  // pairs)
+  constexpr int kVessels = 8;
   const auto place = [](WorldState& world, int i) {
     const double north_m = -4200.0 - 900.0 * i;
-    const VesselId id = add_ship(world, VesselRole::traffic, i == 3 ? "tug" : "kcs", north_m,
+    const VesselId id = add_ship(world, VesselRole::traffic, i == 7 ? "tug" : "kcs", north_m,
                                  -2500.0 + 150.0 * i, 1.4 + 0.1 * i, 3.5 + 0.5 * i);
     find_vessel(world, id)->route.waypoints = {{north_m + 400.0, -500.0, 5.0},
                                                {north_m - 200.0, 1500.0, 3.0}};
@@ -86,29 +88,29 @@ TEST_CASE("ships of one model, stepped two at a time, move as each would alone")
   };
   WorldState together = make_world_state(0.05, 7);
   weather(together);
-  for (int i = 0; i < 4; ++i) place(together, i);
+  for (int i = 0; i < kVessels; ++i) place(together, i);
   WorldState unpaired = together;
   World stepper(salerno());
   std::vector<Event> events;
   test::run_for(stepper, together, 120.0, events);
-  // three KCS: one pair and one alone, and the tug alone
-  CHECK(stepper.pairs_last_step() == 1);
+  // seven KCS: four, a pair and one alone, and the tug alone
+  CHECK(stepper.lanes_last_step() == 6);
   World alone_stepper(salerno());
-  alone_stepper.step_in_pairs(false);
+  alone_stepper.step_in_lanes(false);
   test::run_for(alone_stepper, unpaired, 120.0, events);
-  CHECK(alone_stepper.pairs_last_step() == 0);
-  for (int i = 0; i < 4; ++i) {
+  CHECK(alone_stepper.lanes_last_step() == 0);
+  for (int i = 0; i < kVessels; ++i) {
     CAPTURE(i);
     CHECK(same_bits(together.vessels[static_cast<std::size_t>(i)].state,
                     unpaired.vessels[static_cast<std::size_t>(i)].state));
   }
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kVessels; ++i) {
     CAPTURE(i);
     WorldState alone = make_world_state(0.05, 7);
     weather(alone);
     place(alone, i);
     test::run_for(stepper, alone, 120.0, events);
-    CHECK(stepper.pairs_last_step() == 0);
+    CHECK(stepper.lanes_last_step() == 0);
     CHECK(same_bits(together.vessels[static_cast<std::size_t>(i)].state, alone.vessels[0].state));
     CHECK(alone.vessels[0].state.u_mps > 1.0);
   }

@@ -3,8 +3,9 @@
 // approaches, with contact and rule checks, stepped by a Session in lockstep at 50 Hz on one
 // core; prints the tick time p50, p99 and max, then the fast-time factor of the busy-port
 // scenario. The crowded port's world then ticks on its own (world::World, without the
-// session) twice in turn, with the vessels of one ship model stepped two at a time
-// (sim::step_pair()) and every vessel alone, and says whether both end in the same bits.
+// session) twice in turn, with the vessels of one ship model stepped four and two at a time
+// (sim::step_four(), sim::step_pair()) and every vessel alone, and says whether both end in
+// the same bits.
 // Output is JSON on stdout.
 #include <algorithm>
 #include <chrono>
@@ -100,15 +101,15 @@ bool same_bits(const world::WorldState& a, const world::WorldState& b) {
   return true;
 }
 
-// the crowded world's ticks by world::World alone, in pairs and each vessel alone, in turn
+// the crowded world's ticks by world::World alone, in lanes and each vessel alone, in turn
 // (blocks of 100 ticks, so that both see the same machine); the median tick of each
-nlohmann::json bench_pairs(int traffic, int ticks) {
+nlohmann::json bench_lanes(int traffic, int ticks) {
   const std::shared_ptr<const session::SessionSetup> setup = crowded_setup(traffic);
   world::WorldState paired = setup->initial.world;
   world::WorldState alone = setup->initial.world;
   world::World paired_stepper(*setup->port);
   world::World alone_stepper(*setup->port);
-  alone_stepper.step_in_pairs(false);
+  alone_stepper.step_in_lanes(false);
   paired_stepper.reserve(paired.vessels.size());
   alone_stepper.reserve(alone.vessels.size());
   std::vector<world::Event> events;
@@ -130,9 +131,9 @@ nlohmann::json bench_pairs(int traffic, int ticks) {
   const double alone_p50 = percentile(alone_ms, 0.5);
   return {{"vessels", paired.vessels.size()},
           {"ticks", ticks},
-          {"pairs_tick_p50_ms", paired_p50},
+          {"lanes_tick_p50_ms", paired_p50},
           {"alone_tick_p50_ms", alone_p50},
-          {"pairs_over_alone", paired_p50 / alone_p50},
+          {"lanes_over_alone", paired_p50 / alone_p50},
           {"same_bits", same_bits(paired, alone)}};
 }
 
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
   try {
     nlohmann::json out = {{"benchmark", "world"},
                           {"crowded", bench_ticks(traffic, ticks)},
-                          {"crowded_world_pairs", bench_pairs(traffic, ticks)},
+                          {"crowded_world_lanes", bench_lanes(traffic, ticks)},
                           {"busy_port", bench_busy_port(ticks)}};
     std::cout << out.dump(2) << "\n";
   } catch (const std::exception& error) {

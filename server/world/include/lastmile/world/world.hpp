@@ -42,14 +42,14 @@ class World {
   /// Grows the scratch buffers for `vessel_count` vessels (so the next steps do not allocate).
   void reserve(std::size_t vessel_count);
 
-  /// Whether step() steps the vessels of one ship model two at a time, side by side in vector
-  /// lanes (sim::step_pair(); on by default) or every vessel alone. The results are the same
-  /// bit for bit either way; off is for measuring what the pairs gain.
-  void step_in_pairs(bool on) { pairs_ = on; }
+  /// Whether step() steps the vessels of one ship model four or two at a time, side by side in
+  /// vector lanes (sim::step_four(), sim::step_pair(); on by default) or every vessel alone.
+  /// The results are the same bit for bit either way; off is for measuring what the lanes gain.
+  void step_in_lanes(bool on) { lanes_ = on; }
 
-  /// How many pairs of vessels the last step() stepped side by side (each pair is two
-  /// vessel-steps); the other moving vessels stepped alone.
-  std::size_t pairs_last_step() const { return pairs_last_step_; }
+  /// How many vessels the last step() stepped side by side in lanes; the other moving vessels
+  /// stepped alone.
+  std::size_t lanes_last_step() const { return lanes_last_step_; }
 
   /// Advances `state` by one tick of state.dt_s and appends the events raised to `out`.
   /// Never throws for a state whose weather passes weather_error().
@@ -82,9 +82,9 @@ class World {
   std::vector<sim::ShipState> before_;  // states at the start of the step
   std::vector<SweepEntry> sweep_;
   std::vector<Moving> moving_;       // this tick's stepping vessels, in vessel order
-  std::vector<std::size_t> single_;  // entries of moving_ still waiting for a partner
-  bool pairs_ = true;                // see step_in_pairs()
-  std::size_t pairs_last_step_ = 0;  // see pairs_last_step()
+  std::vector<std::size_t> order_;   // entries of moving_ by ship model (step_models())
+  bool lanes_ = true;                // see step_in_lanes()
+  std::size_t lanes_last_step_ = 0;  // see lanes_last_step()
 };
 
 }  // namespace lastmile::world
