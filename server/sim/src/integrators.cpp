@@ -28,6 +28,13 @@
 #define LASTMILE_SIM_CLONES
 #endif
 
+// step_four()'s four lanes (step_four_lanes()) are compiled for AVX2 where GCC builds for x86-64
+// (the processor is asked before they run), and left out elsewhere.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LASTMILE_SIM_FOUR_LANES 1
+#define LASTMILE_SIM_AVX2 __attribute__((target("avx2")))
+#endif
+
 namespace lastmile::sim {
 
 namespace {
@@ -580,16 +587,14 @@ template <std::size_t N>
                                              const double (&stage_east_m)[4][2]) {
   lanes_seakeeping<2>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
 }
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target("avx2")))
-#endif
-[[gnu::noinline]] void step_lanes_seakeeping(const ShipParams& params,
-                                             const std::array<ShipState*, 4>& ships,
-                                             const std::array<const EnvSample*, 4>& envs,
-                                             double dt_s, const double (&stage_north_m)[4][4],
-                                             const double (&stage_east_m)[4][4]) {
+#if defined(LASTMILE_SIM_FOUR_LANES)
+LASTMILE_SIM_AVX2 [[gnu::noinline]] void step_lanes_seakeeping(
+    const ShipParams& params, const std::array<ShipState*, 4>& ships,
+    const std::array<const EnvSample*, 4>& envs, double dt_s,
+    const double (&stage_north_m)[4][4], const double (&stage_east_m)[4][4]) {
   lanes_seakeeping<4>(params, ships, envs, dt_s, stage_north_m, stage_east_m);
 }
+#endif
 
 // pointers to the elements of `a`
 template <class T, std::size_t N>
@@ -730,9 +735,8 @@ template <std::size_t N>
 // compiled for AVX2: what it calls and does not inline is the x86-64 baseline's code, so that
 // no AVX2 code can stand in for a baseline function elsewhere (a clone of an inline function
 // compiled here is never linked in place of another TU's).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define LASTMILE_SIM_FOUR_LANES 1
-__attribute__((target("avx2"), noinline)) bool step_four_lanes(
+#if defined(LASTMILE_SIM_FOUR_LANES)
+LASTMILE_SIM_AVX2 [[gnu::noinline]] bool step_four_lanes(
     const ShipParams& params, const std::array<ShipState*, 4>& ships,
     const std::array<const ShipControls*, 4>& controls,
     const std::array<const EnvSample*, 4>& envs, double dt_s) {
@@ -770,8 +774,8 @@ bool four_lanes_available() {
 
 namespace detail {
 
-bool step_in_four_lanes(const ShipParams& params, const std::array<ShipStep, 4>& ships,
-                        double dt_s) {
+bool step_in_four_lanes([[maybe_unused]] const ShipParams& params,
+                        const std::array<ShipStep, 4>& ships, [[maybe_unused]] double dt_s) {
   for (std::size_t i = 0; i < 4; ++i) {
     for (std::size_t j = i + 1; j < 4; ++j) {
       if (&ships[i].state == &ships[j].state) return false;
