@@ -11,7 +11,7 @@
 
 namespace lastmile::sim::detail {
 
-/// Sine and cosine of one angle (of one angle per lane for Lanes2).
+/// Sine and cosine of one angle (of one angle per lane for the lanes).
 template <class T>
 struct BasicSinCos {
   T sin = 0.0;

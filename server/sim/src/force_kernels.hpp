@@ -269,7 +269,7 @@ inline T rudder_lift(const ShipParams& params, const BasicPropellerInflow<T>& in
   // with 8 K_T/(pi J^2) = 8T/(rho pi D^2 u_P^2)): (1 - kappa) u_P + kappa jet
   T wash = u_P;
   if constexpr (kLanes<T>) {
-    // both lanes' square roots at once; a lane without thrust keeps u_P (and may have taken the
+    // every lane's square root at once; a lane without thrust keeps u_P (and may have taken the
     // root of a negative jet^2, which it discards)
     wash = select(thrust_N > 0.0, (1.0 - R.kappa) * u_P + R.kappa * sqrt_of(jet_squared_m2ps2),
                   u_P);

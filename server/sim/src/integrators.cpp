@@ -388,7 +388,7 @@ bool lanes_can_step(const ShipParams& params, const ShipState& state, const Ship
                          end.bow_thrust_ratio != 0.0 || end.stern_thrust_ratio != 0.0));
 }
 
-// The heave, pitch and roll of one ship of a pair, stepped after the lanes by step()'s scalar
+// The heave, pitch and roll of one ship of the lanes, stepped after them by step()'s scalar
 // code (they do not couple into the lanes' motion): its rates at each RK4 stage, at the stage's
 // place (from the lanes) and time, and its state moved on as step() does.
 class LaneSeakeeping {
@@ -645,8 +645,7 @@ template <std::size_t N>
   for (std::size_t i = 0; i < N - 1; ++i) step_envs_of[i] = &step_envs[i];
   step_envs_of[N - 1] = &detail::step_environment(params, *envs[N - 1]);
   const detail::BasicStepEnvironment<Lanes<N>> step_env = detail::zip(step_envs_of);
-  const std::array<const EnvSample*, N>& env_of = envs;
-  const Lanes<N> wind_speed_mps = detail::gather(env_of, &EnvSample::wind_speed_mps);
+  const Lanes<N> wind_speed_mps = detail::gather(envs, &EnvSample::wind_speed_mps);
   // heave, pitch and roll move only in waves or while they decay (as in step())
   bool sea_moves = false;
   for (std::size_t i = 0; i < N; ++i) {
@@ -656,12 +655,11 @@ template <std::size_t N>
   }
   const LaneState<N> start = lane_state(starts_of);
   const LaneState<N> end = lane_state(ends_of);
-  detail::BasicSinCos<Lanes<N>> start_heading;
-  for (std::size_t i = 0; i < N; ++i) {
-    const SinCos trig = phase_sin_cos(ships[i]->psi_rad);
-    start_heading.sin.raw[i] = trig.sin;
-    start_heading.cos.raw[i] = trig.cos;
-  }
+  std::array<SinCos, N> trig;
+  for (std::size_t i = 0; i < N; ++i) trig[i] = phase_sin_cos(ships[i]->psi_rad);
+  const std::array<const SinCos*, N> trig_of = pointers(trig);
+  const detail::BasicSinCos<Lanes<N>> start_heading{detail::gather(trig_of, &SinCos::sin),
+                                                    detail::gather(trig_of, &SinCos::cos)};
   // the rudder at the stages, as interpolate_rudder_and_shaft() leaves it (at the start, at
   // mid-step for the middle two, at the end): worked out before the stages, one ship at a time
   std::array<detail::RudderAngle, N> angles[3];

@@ -2,13 +2,15 @@
 /// \file lanes.hpp
 /// Internal: two or four doubles side by side (one SSE2 or AVX register on x86-64), so that one
 /// copy of the model's stage arithmetic steps two ships at once (step_pair()) or four
-/// (step_four()). Every operation is the
-/// IEEE operation of double on each lane, in the order the source gives: a lane's result is the
-/// same, bit for bit, as the scalar code's (the library fuses no multiply-adds:
-/// -ffp-contract=off). The helpers below (select(), sqrt_of(), ...) have double overloads too,
-/// so that the force kernels are written once for all, and a kernel's rare branches (rest,
-/// astern, calm air) are taken in place by the scalar code and only noted by the lanes
-/// (LaneFallback), whose caller then steps the ships with the scalar code instead.
+/// (step_four()). Every operation is the IEEE operation of double on each lane, in the order
+/// the source gives: a lane's result is the same, bit for bit, as the scalar code's (the library
+/// fuses no multiply-adds: -ffp-contract=off). The helpers below (select(), sqrt_of(), ...) have
+/// double overloads too, so that the force kernels are written once for all, and a kernel's rare
+/// branches (rest, astern, calm air) are taken in place by the scalar code and only noted by the
+/// lanes (LaneFallback), whose caller then steps the ships with the scalar code instead.
+/// Reading single lanes back out of a vector the stages have just written costs more than it
+/// looks: with each stage's rudder angle read lane by lane from the stage state, step_four() ran
+/// a fifth slower here, so the lanes' caller works the stages' angles out before the stages.
 
 #include <algorithm>
 #include <array>
