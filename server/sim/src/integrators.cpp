@@ -655,11 +655,14 @@ template <std::size_t N>
   }
   const LaneState<N> start = lane_state(starts_of);
   const LaneState<N> end = lane_state(ends_of);
-  std::array<SinCos, N> trig;
-  for (std::size_t i = 0; i < N; ++i) trig[i] = phase_sin_cos(ships[i]->psi_rad);
-  const std::array<const SinCos*, N> trig_of = pointers(trig);
-  const detail::BasicSinCos<Lanes<N>> start_heading{detail::gather(trig_of, &SinCos::sin),
-                                                    detail::gather(trig_of, &SinCos::cos)};
+  // (lane by lane: built from an array of the ships' SinCos instead, step_pair() ran a fifth
+  // slower in waves, and step_four() no faster)
+  detail::BasicSinCos<Lanes<N>> start_heading;
+  for (std::size_t i = 0; i < N; ++i) {
+    const SinCos trig = phase_sin_cos(ships[i]->psi_rad);
+    start_heading.sin.raw[i] = trig.sin;
+    start_heading.cos.raw[i] = trig.cos;
+  }
   // the rudder at the stages, as interpolate_rudder_and_shaft() leaves it (at the start, at
   // mid-step for the middle two, at the end): worked out before the stages, one ship at a time
   std::array<detail::RudderAngle, N> angles[3];
