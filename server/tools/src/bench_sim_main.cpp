@@ -2,6 +2,7 @@
 // turning trial, printed beside the targets of issue #2. A benchmark, never a test assertion.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -165,10 +166,20 @@ Spread lanes_steps_per_second(const sim::ShipParams& ship, const sim::EnvSample&
   });
 }
 
-/// Wall time [ms] of the 250 s KVLCC2 model turning trial at dt = 0.01 s: the best of
-/// kTrialRepetitions runs, at the best and at the worst placement.
-Spread trial_times_ms(const sim::ShipParams& ship, double& sink) {
+/// The timed trial's wall time and where it ends.
+struct TrialTiming {
+  Spread ms;          ///< [ms]
+  double x_m = 0.0;   ///< the last output row's x (along the approach course)
+  double y_m = 0.0;   ///< and y (to starboard)
+};
+
+/// Wall time [ms] of the 250 s KVLCC2 model turning trial at dt = 0.01 s by `integrator`: the
+/// best of kTrialRepetitions runs, at the best and at the worst placement.
+TrialTiming trial_times_ms(const sim::ShipParams& ship, sim::Integrator integrator,
+                           double& sink) {
+  TrialTiming timing;
   tools::TrialConditions c;
+  c.integrator = integrator;
   c.approach_speed_mps = kKvlcc2ModelSpeed_mps;
   c.approach_rps = sim::self_propulsion_rps(ship, c.approach_speed_mps, c.env);
   c.rudder_rate_radps = ship.rudder.rate_radps;
@@ -184,11 +195,14 @@ Spread trial_times_ms(const sim::ShipParams& ship, double& sink) {
       const Clock::time_point start = Clock::now();
       const tools::TrialRun run = tools::run_trial(ship, turn, c);
       best_ms = std::min(best_ms, 1e3 * seconds_since(start));
-      sink += run.series.back().x_m;
+      timing.x_m = run.series.back().x_m;
+      timing.y_m = run.series.back().y_m;
+      sink += timing.x_m;
     }
     return 1.0 / best_ms;
   });
-  return {1.0 / rates.best, 1.0 / rates.worst};
+  timing.ms = {1.0 / rates.best, 1.0 / rates.worst};
+  return timing;
 }
 
 /// Wall time [ms] of the trial's floor: its 25,000 RK4 steps of the surge, sway and yaw alone,
@@ -339,7 +353,8 @@ int main(int argc, char** argv) {
           lanes_calm_rate.best, lanes_calm_rate.worst, kTargetStepsPerSecond, 100.0 * lanes,
           lanes_calm_rate.best / calm_rate.best);
     }
-    const Spread t = trial_times_ms(kvlcc2, sink);
+    const TrialTiming rk4 = trial_times_ms(kvlcc2, sim::Integrator::rk4, sink);
+    const Spread& t = rk4.ms;
     std::printf("%s turning trial, %.0f deg rudder, %.0f s at dt %.2f s (%ld RK4 steps):\n",
                 kvlcc2.name.c_str(), kTrialRudder_deg, kTrialDuration_s, kTrialDt_s,
                 kTrialSteps);
@@ -350,6 +365,10 @@ int main(int argc, char** argv) {
                 "force kernels, nothing else done:\n  %.3f ms (%.3f)   (no RK4 run of the trial "
                 "by these kernels takes less on this machine)\n",
                 kTrialSteps, floor.best, floor.worst);
+    const TrialTiming heun = trial_times_ms(kvlcc2, sim::Integrator::heun, sink);
+    std::printf("  the same trial by Heun (two stages a step, second order; RK4 is the model's "
+                "integrator):\n  %.3f ms (%.3f); it ends %.2g m from RK4's end\n",
+                heun.ms.best, heun.ms.worst, std::hypot(heun.x_m - rk4.x_m, heun.y_m - rk4.y_m));
     std::printf("load average after: %s (2 cores are shared: take the best of several runs)\n",
                 load_average().c_str());
     std::printf("(checksum %.6g)\n", sink);
