@@ -1,8 +1,8 @@
 #include "lastmile/sim/integrators.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <utility>
@@ -38,6 +38,11 @@
 namespace lastmile::sim {
 
 namespace {
+
+// the number of wave terms of a sample's excitation (0 in calm water)
+std::size_t wave_terms(const EnvSample& env) {
+  return env.wave_excitation != nullptr ? env.wave_excitation->count : 0;
+}
 
 // moves `value` towards `target` by at most `max_change`
 double move_towards(double value, double target, double max_change) {
@@ -178,29 +183,23 @@ StateDot heun_sum(const StateDot& a, const StateDot& b) {
 // middle stages share theirs, and a steady rudder keeps its angle over whole steps)
 class StageRudder {
  public:
-  StageRudder() = default;
-  StageRudder(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad) {
-    start(params, forces, delta_rad);
-  }
-  // the angle at the step's start, for a ship with the step's force constants
-  void start(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad) {
-    params_ = &params;
-    forces_ = &forces;
-    angle_rad_ = delta_rad;
-    angle_ = detail::rudder_angle(params, forces, delta_rad);
-  }
+  StageRudder(const ShipParams& params, const detail::ForceConstants& forces, double delta_rad)
+      : params_(params),
+        forces_(forces),
+        angle_rad_(delta_rad),
+        angle_(detail::rudder_angle(params, forces, delta_rad)) {}
   [[gnu::always_inline]] const detail::RudderAngle& at(double delta_rad) {
     if (delta_rad != angle_rad_) {
       angle_rad_ = delta_rad;
-      angle_ = detail::rudder_angle(*params_, *forces_, delta_rad);
+      angle_ = detail::rudder_angle(params_, forces_, delta_rad);
     }
     return angle_;
   }
 
  private:
-  const ShipParams* params_ = nullptr;
-  const detail::ForceConstants* forces_ = nullptr;
-  double angle_rad_ = 0.0;
+  const ShipParams& params_;
+  const detail::ForceConstants& forces_;
+  double angle_rad_;
   detail::RudderAngle angle_;
 };
 
@@ -277,13 +276,12 @@ inline void step_body(const ShipParams& params, ShipState& state, const ShipCont
   const detail::StepEnvironment& step_env = detail::step_environment(params, env);
   // heave, pitch and roll move only in waves or while they decay; the anchor only when down
   const SeakeepingExcitation* waves = env.wave_excitation;
-  const std::size_t wave_terms = waves != nullptr ? waves->count : 0;
-  const bool seakeeping = !seakeeping_at_rest(wave_terms, start.seakeeping);
+  const bool seakeeping = !seakeeping_at_rest(wave_terms(env), start.seakeeping);
   const bool extras = seakeeping || start.anchor_deployed;
   StageRudder rudder(params, step_env.forces, state.delta_rad);
   // wave phases: those of the step's start, moved on to each later stage's place and time by
   // angle addition (one sine and cosine per wave component and step)
-  const bool in_waves = wave_terms > 0;
+  const bool in_waves = wave_terms(env) > 0;
   WavePhases start_phases;
   WavePhases stage_phases;
   if (in_waves) wave_phases(*waves, start.north_m, start.east_m, env.time_s, start_phases);
@@ -388,6 +386,14 @@ bool lanes_can_step(const ShipParams& params, const ShipState& state, const Ship
                          end.bow_thrust_ratio != 0.0 || end.stern_thrust_ratio != 0.0));
 }
 
+// the anchor's place of a ship after a step whose heave, pitch and roll moved: moved on by dt_s
+// times its zero rates, as step() does (`ship` holds the step's start)
+void keep_anchor_place(double dt_s, ShipState& ship) {
+  const double still = dt_s * rk4_weighted(0.0, 0.0, 0.0, 0.0);
+  ship.anchor_north_m = ship.anchor_north_m + still;
+  ship.anchor_east_m = ship.anchor_east_m + still;
+}
+
 // The heave, pitch and roll of one ship of the lanes, stepped after them by step()'s scalar
 // code (they do not couple into the lanes' motion): its rates at each RK4 stage, at the stage's
 // place (from the lanes) and time, and its state moved on as step() does.
@@ -400,12 +406,9 @@ class LaneSeakeeping {
                                               : params.derived.calm_excitation),
         start_(start.seakeeping),
         start_north_m_(start.north_m),
-        start_east_m_(start.east_m),
-        anchor_north_m_(start.anchor_north_m),
-        anchor_east_m_(start.anchor_east_m) {
-    const std::size_t wave_terms = env.wave_excitation != nullptr ? env.wave_excitation->count : 0;
-    moving_ = !seakeeping_at_rest(wave_terms, start.seakeeping);
-    in_waves_ = wave_terms > 0;
+        start_east_m_(start.east_m) {
+    moving_ = !seakeeping_at_rest(wave_terms(env), start.seakeeping);
+    in_waves_ = wave_terms(env) > 0;
     if (!moving_) return;
     state_ = start_;
     mid_time_s_ = env.time_s + 0.5 * dt_s;
@@ -442,18 +445,12 @@ class LaneSeakeeping {
     if (stage < 3) advance(stage, stage < 2 ? 0.5 * dt_s : dt_s);
   }
 
-  // the step's end into `ship`, and the anchor's place as step() leaves it
+  // the step's end into `ship` (which still holds the step's start), and the anchor's place
+  // as step() leaves it
   void finish(double dt_s, ShipState& ship) {
     if (!moving_) return;
     set_seakeeping(ship.seakeeping, start_, rk4_sum(k_[0], k_[1], k_[2], k_[3]), dt_s);
-    finish_anchor(dt_s, ship);
-  }
-
-  // the anchor's place moved on by dt_s times its zero rates, as step() does
-  void finish_anchor(double dt_s, ShipState& ship) const {
-    const double still = dt_s * rk4_weighted(0.0, 0.0, 0.0, 0.0);
-    ship.anchor_north_m = anchor_north_m_ + still;
-    ship.anchor_east_m = anchor_east_m_ + still;
+    keep_anchor_place(dt_s, ship);
   }
 
  private:
@@ -462,8 +459,6 @@ class LaneSeakeeping {
   const SeakeepingState start_;  // at the step's start
   const double start_north_m_;
   const double start_east_m_;
-  const double anchor_north_m_;
-  const double anchor_east_m_;
   SeakeepingState state_;  // the stage state
   double mid_time_s_ = 0.0;
   double end_time_s_ = 0.0;
@@ -570,12 +565,9 @@ template <std::size_t N>
   }
   LaneMotion end;
   set_seakeeping(end, start, rk4_sum(k[0], k[1], k[2], k[3]), dt_s);
-  // the anchor's place moved on by dt_s times its zero rates, as step() does
-  const double still = dt_s * rk4_weighted(0.0, 0.0, 0.0, 0.0);
   for (std::size_t i = 0; i < N; ++i) {
     ships[i]->seakeeping = detail::lane_of(end, i);
-    ships[i]->anchor_north_m = ships[i]->anchor_north_m + still;
-    ships[i]->anchor_east_m = ships[i]->anchor_east_m + still;
+    keep_anchor_place(dt_s, *ships[i]);
   }
 }
 
@@ -649,9 +641,7 @@ template <std::size_t N>
   // heave, pitch and roll move only in waves or while they decay (as in step())
   bool sea_moves = false;
   for (std::size_t i = 0; i < N; ++i) {
-    const SeakeepingExcitation* waves = envs[i]->wave_excitation;
-    sea_moves = sea_moves ||
-                !seakeeping_at_rest(waves != nullptr ? waves->count : 0, ships[i]->seakeeping);
+    sea_moves = sea_moves || !seakeeping_at_rest(wave_terms(*envs[i]), ships[i]->seakeeping);
   }
   const LaneState<N> start = lane_state(starts_of);
   const LaneState<N> end = lane_state(ends_of);
@@ -679,7 +669,6 @@ template <std::size_t N>
   const DerivedShipConstants& c = params.derived;
   detail::LaneFallback fallback;
   LaneState<N> state = start;
-  // heave, pitch and roll: the ships' stages beside the lanes'
   // the stages' midship points, for the heave, pitch and roll after the lanes
   double stage_north_m[4][N];
   double stage_east_m[4][N];
@@ -760,6 +749,20 @@ bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& contr
   return false;
 }
 
+namespace {
+
+// whether no ship of `ships` is given twice
+bool distinct(const std::array<ShipStep, 4>& ships) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      if (&ships[i].state == &ships[j].state) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 namespace detail {
 
 bool four_lanes_available() {
@@ -771,17 +774,9 @@ bool four_lanes_available() {
 #endif
 }
 
-}  // namespace detail
-
-namespace detail {
-
 bool step_in_four_lanes([[maybe_unused]] const ShipParams& params,
                         const std::array<ShipStep, 4>& ships, [[maybe_unused]] double dt_s) {
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = i + 1; j < 4; ++j) {
-      if (&ships[i].state == &ships[j].state) return false;
-    }
-  }
+  if (!distinct(ships)) return false;
 #if defined(LASTMILE_SIM_FOUR_LANES)
   return four_lanes_available() &&
          step_four_lanes(params,
@@ -800,11 +795,7 @@ int step_four(const ShipParams& params, const std::array<ShipStep, 4>& ships, do
   if (detail::step_in_four_lanes(params, ships, dt_s)) return 4;
   // ships 0 and 1, then 2 and 3 (a ship more than once: step()s in order, as step_pair() does
   // for one ship twice, so that every repeat is stepped again)
-  bool distinct = true;
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = i + 1; j < 4; ++j) distinct = distinct && &ships[i].state != &ships[j].state;
-  }
-  if (!distinct) {
+  if (!distinct(ships)) {
     for (const ShipStep& s : ships) step(params, s.state, s.controls, s.env, dt_s, Integrator::rk4);
     return 0;
   }

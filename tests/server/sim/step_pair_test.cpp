@@ -22,6 +22,16 @@ namespace lastmile::sim::testing {
 
 namespace {
 
+// the five ships of scenarios/ships
+constexpr const char* kShipFiles[] = {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
+                                      "pilot_boat.json"};
+
+// the approach speed the tests give a ship: the MMG standard paper's model test speed for the
+// KVLCC2 model, 5 m/s for the full-scale ships
+double test_speed_mps(const std::string& ship_file) {
+  return ship_file == "kvlcc2_model.json" ? 1.179 : 5.0;
+}
+
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
@@ -163,12 +173,10 @@ EnvSample windy_shallow(const ShipParams& ship, double wind_kn, double wind_from
 }  // namespace
 
 TEST_CASE("step_pair gives the bits of two step calls, in the lanes, for every ship") {
-  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
-                           "pilot_boat.json"}) {
-    const std::string ship_file = file;
+  for (const std::string ship_file : kShipFiles) {
     CAPTURE(ship_file);
-    const ShipParams ship = load_ship(file);
-    const double speed_mps = file == std::string("kvlcc2_model.json") ? 1.179 : 5.0;
+    const ShipParams ship = load_ship(ship_file);
+    const double speed_mps = test_speed_mps(ship_file);
     SUBCASE("calm deep water, rudders to either side") {
       const Lane a = turning(ship, speed_mps, 20.0, calm_water(ship));
       const Lane b = turning(ship, 0.8 * speed_mps, -10.0, calm_water(ship));
@@ -334,12 +342,10 @@ TEST_CASE("step_four gives the bits of four step calls, in four lanes, for every
   const bool four_lanes = detail::four_lanes_available();
   MESSAGE("step_four() runs " << std::string(four_lanes ? "four lanes" : "two pairs") << " here");
   const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
-  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
-                           "pilot_boat.json"}) {
-    const std::string ship_file = file;
+  for (const std::string ship_file : kShipFiles) {
     CAPTURE(ship_file);
-    const ShipParams ship = load_ship(file);
-    const double speed_mps = ship_file == "kvlcc2_model.json" ? 1.179 : 5.0;
+    const ShipParams ship = load_ship(ship_file);
+    const double speed_mps = test_speed_mps(ship_file);
     const SeakeepingExcitation regular = seakeeping_excitation(
         ship.seakeeping, regular_wave(1.0, 9.0, 0.5, 0.0), speed_mps, 0.3);
     const SeakeepingExcitation irregular_a =
@@ -471,12 +477,10 @@ TEST_CASE("step runs its AVX2 code with the bits of the x86-64 baseline code, in
     return steps;
   };
   const WaveField sea = irregular_sea(2.5, 9.0, 1.0, SpectrumShape{}, 24, 7);
-  for (const char* file : {"kcs.json", "kvlcc2.json", "kvlcc2_model.json", "tug.json",
-                           "pilot_boat.json"}) {
-    const std::string ship_file = file;
+  for (const std::string ship_file : kShipFiles) {
     CAPTURE(ship_file);
-    const ShipParams ship = load_ship(file);
-    const double speed_mps = ship_file == "kvlcc2_model.json" ? 1.179 : 5.0;
+    const ShipParams ship = load_ship(ship_file);
+    const double speed_mps = test_speed_mps(ship_file);
     const SeakeepingExcitation excitation =
         seakeeping_excitation(ship.seakeeping, sea, speed_mps, 0.0);
     for (const Integrator integrator : {Integrator::rk4, Integrator::heun, Integrator::euler}) {
