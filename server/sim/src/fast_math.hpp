@@ -43,8 +43,9 @@ inline SinCos sin_cos(double x) {
 inline constexpr double kShortSeriesLimit_rad = 0.8;
 /// Largest |h| [rad] for which rotate() uses its short series: the first terms it leaves out,
 /// h^11 / 11! and h^12 / 12!, are below 6e-16 there (kIncrementMaxError). A wave component's
-/// phase moves by its encounter frequency times half a step at each stage: up to 0.2 rad the
-/// lanes keep it in the series, with no sine and cosine of their own for each lane.
+/// phase moves at a stage by its encounter frequency times the time since the step's start (a
+/// whole step at the last): up to 0.2 rad the lanes keep it in the series, with no sine and
+/// cosine of their own for each lane.
 inline constexpr double kIncrementLimit_rad = 0.2;
 /// Largest difference between sin_cos_increment() and std::sin, std::cos for |h| up to
 /// kIncrementLimit_rad (checked in the tests).

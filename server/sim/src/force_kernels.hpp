@@ -72,7 +72,8 @@ using ForceConstants = BasicForceConstants<double>;
 
 /// N ships' HullCoefficients, ship i in lane i.
 template <std::size_t N>
-[[gnu::always_inline]] inline BasicHullCoefficients<Lanes<N>> zip(const std::array<const HullCoefficients*, N>& s) {
+[[gnu::always_inline]] inline BasicHullCoefficients<Lanes<N>> zip(
+    const std::array<const HullCoefficients*, N>& s) {
   using H = HullCoefficients;
   return {gather(s, &H::R0),   gather(s, &H::Xvv),  gather(s, &H::Xvr),  gather(s, &H::Xrr),
           gather(s, &H::Xvvvv), gather(s, &H::Yv),  gather(s, &H::Yr),   gather(s, &H::Yvvv),
@@ -83,7 +84,8 @@ template <std::size_t N>
 
 /// N ships' ForceConstants, ship i in lane i.
 template <std::size_t N>
-[[gnu::always_inline]] inline BasicForceConstants<Lanes<N>> zip(const std::array<const ForceConstants*, N>& s) {
+[[gnu::always_inline]] inline BasicForceConstants<Lanes<N>> zip(
+    const std::array<const ForceConstants*, N>& s) {
   using C = ForceConstants;
   return {zip(members(s, &C::hull)),        gather(s, &C::rho_D2_kgpm),
           gather(s, &C::wash_per_N_m2ps2),  gather(s, &C::wash_per_load),

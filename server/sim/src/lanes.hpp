@@ -69,7 +69,6 @@ using Mask4 = Mask<4>;
 /// two SSE2 registers elsewhere.
 template <std::size_t N>
 struct Lanes {
-  static constexpr std::size_t kWidth = N;
   using Raw = typename LaneVectors<N>::Raw;
   Raw raw;
   Lanes() = default;  // uninitialised, as a double (the kernels' structs give their zeros)

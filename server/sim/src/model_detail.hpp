@@ -28,7 +28,8 @@ using WindConstants = BasicWindConstants<double>;
 
 /// N ships' WindConstants, ship i in lane i.
 template <std::size_t N>
-[[gnu::always_inline]] inline BasicWindConstants<Lanes<N>> zip(const std::array<const WindConstants*, N>& s) {
+[[gnu::always_inline]] inline BasicWindConstants<Lanes<N>> zip(
+    const std::array<const WindConstants*, N>& s) {
   using W = WindConstants;
   return {gather(s, &W::X_kgpm), gather(s, &W::Y_kgpm), gather(s, &W::cross),
           gather(s, &W::centroid_m), gather(s, &W::lever_shift_m)};
@@ -64,7 +65,8 @@ using StepEnvironment = BasicStepEnvironment<double>;
 
 /// N ships' StepEnvironments (of the same parameters), ship i in lane i.
 template <std::size_t N>
-[[gnu::always_inline]] inline BasicStepEnvironment<Lanes<N>> zip(const std::array<const StepEnvironment*, N>& s) {
+[[gnu::always_inline]] inline BasicStepEnvironment<Lanes<N>> zip(
+    const std::array<const StepEnvironment*, N>& s) {
   using E = StepEnvironment;
   return {zip(members(s, &E::forces)),
           zip(members(s, &E::wind_constants)),

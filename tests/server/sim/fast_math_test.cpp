@@ -36,7 +36,8 @@ TEST_CASE("fast_asin stays within its stated error of std::asin on the whole dom
 TEST_CASE("sin_cos_increment stays within its stated error of std::sin and std::cos") {
   double worst = 0.0;
   for (int i = 0; i < kGridPoints; ++i) {
-    const double h = kIncrementLimit_rad * (-1.0 + 2.0 * static_cast<double>(i) / (kGridPoints - 1));
+    const double h =
+        kIncrementLimit_rad * (-1.0 + 2.0 * static_cast<double>(i) / (kGridPoints - 1));
     const SinCos d = sin_cos_increment(h);
     worst = std::max({worst, std::abs(d.sin - std::sin(h)), std::abs(d.cos - std::cos(h))});
   }

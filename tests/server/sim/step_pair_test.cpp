@@ -404,8 +404,9 @@ TEST_CASE("step_four steps heave, pitch and roll in four lanes where all four ar
 TEST_CASE("step_four leaves to step_pair and step what the four lanes do not carry, with the same bits") {
   const ShipParams ship = load_ship("kcs.json");
   const EnvSample windy = windy_shallow(ship, 20.0, 90.0, 2.0);
-  const std::array<Lane, 4> four = {turning(ship, 6.0, 20.0, windy), turning(ship, 5.0, -20.0, windy),
-                                    turning(ship, 4.0, 10.0, windy), turning(ship, 6.0, 0.0, windy)};
+  const std::array<Lane, 4> four = {
+      turning(ship, 6.0, 20.0, windy), turning(ship, 5.0, -20.0, windy),
+      turning(ship, 4.0, 10.0, windy), turning(ship, 6.0, 0.0, windy)};
   SUBCASE("a tug's push on one ship: its pair by step(), the other pair in its lanes") {
     const auto push = [](int s, int i, Lane& lane) {
       lane.controls.point_force_count = s == 2 && i >= 100 ? 1 : 0;
@@ -441,7 +442,9 @@ TEST_CASE("step_four leaves to step_pair and step what the four lanes do not car
     for (const std::size_t s : {0, 1, 0, 3}) {
       step(ship, alone[s].state, alone[s].controls, alone[s].env, 0.1, Integrator::rk4);
     }
-    for (const std::size_t s : {0, 1, 3}) CHECK(first_difference(same[s].state, alone[s].state).empty());
+    for (const std::size_t s : {0, 1, 3}) {
+      CHECK(first_difference(same[s].state, alone[s].state).empty());
+    }
   }
 }
 

@@ -41,8 +41,8 @@ void step(const ShipParams& params, ShipState& state, const ShipControls& contro
 /// forces or thrusters, their stages run side by side in the two lanes of a vector register
 /// (faster than two step()s; heave, pitch and roll after them, in lanes too where both ships
 /// are in the same sea); otherwise, and where a stage meets what only step() handles (rest,
-/// astern, calm air), each ship is stepped by step(). Returns whether the lanes stepped the pair. (`a` and
-/// `b` the same object: two step()s of it in a row.)
+/// astern, calm air), each ship is stepped by step(). Returns whether the lanes stepped the
+/// pair. (`a` and `b` the same object: two step()s of it in a row.)
 bool step_pair(const ShipParams& params, ShipState& a, const ShipControls& controls_a,
                const EnvSample& env_a, ShipState& b, const ShipControls& controls_b,
                const EnvSample& env_b, double dt_s);
